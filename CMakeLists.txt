@@ -1,0 +1,58 @@
+cmake_minimum_required(VERSION 3.25)
+project(snarc VERSION 0.1.0 LANGUAGES CXX C
+        DESCRIPTION "Saturated neural adaptive robust output-feedback control of robot manipulators")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(SNARC_BUILD_TESTS "Build the unit tests" ON)
+option(SNARC_BUILD_APPS "Build the simulator, scenario loader and the snarc CLI" ON)
+option(SNARC_BUILD_BENCH "Build the benchmarks (Google Benchmark)" OFF)
+option(SNARC_WITH_MUJOCO "Build the MuJoCo plant backend when MuJoCo is found" ON)
+option(SNARC_BUILD_FUZZERS "Build libFuzzer targets (needs clang)" OFF)
+
+include(cmake/SnarcWarnings.cmake)
+include(GNUInstallDirs)
+
+# The embeddable core: header-only, no heap, no exceptions, no I/O.
+add_library(snarc_core INTERFACE)
+add_library(snarc::core ALIAS snarc_core)
+set_target_properties(snarc_core PROPERTIES EXPORT_NAME core)
+target_include_directories(snarc_core INTERFACE
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_features(snarc_core INTERFACE cxx_std_20)
+
+if(SNARC_BUILD_APPS)
+  add_subdirectory(src)
+  add_subdirectory(apps)
+endif()
+
+add_executable(snarc_quickstart examples/quickstart.cpp)
+target_link_libraries(snarc_quickstart PRIVATE snarc::core)
+snarc_set_warnings(snarc_quickstart)
+
+if(SNARC_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+if(SNARC_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+
+# Install and export the core so that find_package(snarc) + snarc::core works.
+install(DIRECTORY include/snarc/core DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/snarc)
+install(TARGETS snarc_core EXPORT snarcTargets)
+install(EXPORT snarcTargets NAMESPACE snarc:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/snarc)
+include(CMakePackageConfigHelpers)
+configure_package_config_file(cmake/snarcConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/snarcConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/snarc)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/snarcConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion ARCH_INDEPENDENT)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/snarcConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/snarcConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/snarc)

@@ -1,0 +1,48 @@
+// Gain conditions of Theorem 1: (26) is checkable from the gains alone; (27)-(28) need bounds
+// of the unknown model, which only a user who knows them can supply.
+#pragma once
+
+#include <array>
+#include <cstddef>
+
+#include "snarc/core/saturation.hpp"
+#include "snarc/core/status.hpp"
+#include "snarc/core/types.hpp"
+
+namespace snarc::core {
+
+/// Model bounds for (27)-(28): lambda_d = lambda_min(D), lambda_m = lambda_min(M(q)) over q,
+/// xi_1..xi_4 the constants of (19) and (25).
+template <class Scalar>
+struct ModelBounds {
+  Scalar lambda_d = Scalar(0);
+  Scalar lambda_m = Scalar(0);
+  Scalar xi1 = Scalar(0), xi2 = Scalar(0), xi3 = Scalar(0), xi4 = Scalar(0);
+};
+
+/// (26): lambda_min(Lambda) > 0.5, Lambda diagonal (1/s).
+template <class Scalar, std::size_t N>
+[[nodiscard]] Status check_condition_26(const Vec<Scalar, N>& lambda) {
+  for (std::size_t i = 0; i < N; ++i)
+    if (!(lambda[i] > Scalar(0.5))) return Status::GainCondition26Violated;
+  return Status::Ok;
+}
+
+/// (27): lambda_d > s'_MM k_1M + 0.5 + 0.5 (xi1 + xi2), and
+/// (28): k_d > (2 s'_MM k_1M + 0.5 + 0.5 (xi3 + xi4)) / lambda_m,
+/// with k_1M = lambda_max(K1) (an upper bound k1_max is passed in; for diagonal K1 its largest
+/// entry) and s'_MM the largest slope of the error saturations.
+template <class Scalar, std::size_t N>
+[[nodiscard]] Status check_conditions_27_28(const std::array<Saturation<Scalar>, N>& sat, Scalar k1_max,
+                                            Scalar kd, const ModelBounds<Scalar>& b) {
+  Scalar s_mm{0};
+  for (const auto& s : sat) s_mm = s.max_slope() > s_mm ? s.max_slope() : s_mm;
+  if (!(b.lambda_d > s_mm * k1_max + Scalar(0.5) + Scalar(0.5) * (b.xi1 + b.xi2)))
+    return Status::GainCondition27Violated;
+  if (!(b.lambda_m > Scalar(0)) ||
+      !(kd > (Scalar(2) * s_mm * k1_max + Scalar(0.5) + Scalar(0.5) * (b.xi3 + b.xi4)) / b.lambda_m))
+    return Status::GainCondition28Violated;
+  return Status::Ok;
+}
+
+}  // namespace snarc::core

@@ -1,0 +1,66 @@
+// Velocity observer (15)-(16): estimates q and qd from position measurements only.
+//   qhat_dot   = qhat_dot_o + Lambda s(z) + k_d z                    (15)
+//   qhat_dot_o = qd_d + k_d Lambda * integral_0^t s(z(tau)) dtau      (16)
+// with z = q - qhat, qhat(0) = q(0) (so z(0) = 0) and the integral starting at 0.
+// Discretised with forward Euler at the controller's sample period; the observer error
+// dynamics z'' + (Lambda + k_d) z' + k_d Lambda z = q'' - qd_d'' (linear s) have poles at
+// -k_d and -Lambda, so Euler is accurate while Ts * max(k_d, Lambda) << 1.
+#pragma once
+
+#include <array>
+#include <cstddef>
+
+#include "snarc/core/saturation.hpp"
+#include "snarc/core/types.hpp"
+
+namespace snarc::core {
+
+/// Observer states: qhat (rad) and the integral of s(z) (units of s times s).
+template <class Scalar, std::size_t N>
+struct ObserverState {
+  Vec<Scalar, N> q_hat{};
+  Vec<Scalar, N> integral{};
+};
+
+/// What the observer gives at one sample.
+template <class Scalar, std::size_t N>
+struct ObserverOutput {
+  Vec<Scalar, N> z{};           ///< q - qhat (rad)
+  Vec<Scalar, N> s_z{};         ///< s(z)
+  Vec<Scalar, N> q_hat_dot_o{}; ///< (16), rad/s
+  Vec<Scalar, N> q_hat_dot{};   ///< (15), rad/s: the velocity estimate
+};
+
+/// Initial conditions of (15)-(16): qhat(0) = q(0), integral = 0.
+template <class Scalar, std::size_t N>
+void observer_reset(ObserverState<Scalar, N>& st, const Vec<Scalar, N>& q0) {
+  st.q_hat = q0;
+  st.integral = filled<Scalar, N>(Scalar(0));
+}
+
+/// Evaluate (15)-(16) at the measurement q (rad) and desired velocity qd_d (rad/s).
+/// lambda: diagonal of Lambda (1/s); kd: observer gain (1/s); sat: s per joint.
+template <class Scalar, std::size_t N>
+ObserverOutput<Scalar, N> observer_output(const ObserverState<Scalar, N>& st, const Vec<Scalar, N>& q,
+                                          const Vec<Scalar, N>& qd_d, const Vec<Scalar, N>& lambda,
+                                          Scalar kd, const std::array<Saturation<Scalar>, N>& sat) {
+  ObserverOutput<Scalar, N> o{};
+  for (std::size_t i = 0; i < N; ++i) {
+    o.z[i] = q[i] - st.q_hat[i];
+    o.s_z[i] = sat[i].value(o.z[i]);
+    o.q_hat_dot_o[i] = qd_d[i] + kd * lambda[i] * st.integral[i];    // (16)
+    o.q_hat_dot[i] = o.q_hat_dot_o[i] + lambda[i] * o.s_z[i] + kd * o.z[i];  // (15)
+  }
+  return o;
+}
+
+/// Advance the observer states over one sample period Ts (s) with forward Euler.
+template <class Scalar, std::size_t N>
+void observer_advance(ObserverState<Scalar, N>& st, const ObserverOutput<Scalar, N>& o, Scalar ts) {
+  for (std::size_t i = 0; i < N; ++i) {
+    st.q_hat[i] += ts * o.q_hat_dot[i];
+    st.integral[i] += ts * o.s_z[i];
+  }
+}
+
+}  // namespace snarc::core

@@ -1,0 +1,158 @@
+// Gaussian radial-basis-function layer (3)-(4): sigma_k(x) = exp(-||x~ - mu_k||^2 / lambda_k^2)
+// on the scaled network input x~ = (x - offset) .* gain, x = x_d = [q_d; qd_d; qdd_d] in R^{3N}.
+#pragma once
+
+#include <cstddef>
+
+#include "snarc/core/math.hpp"
+#include "snarc/core/status.hpp"
+#include "snarc/core/types.hpp"
+
+namespace snarc::core {
+
+/// RBF layer with capacity L centres, of which the first `count` are active.
+///
+/// The per-dimension input scaling is an interpretation: the paper's (3) uses one width per
+/// centre on the raw input; scaling each input dimension first makes one width meaningful for
+/// inputs in rad, rad/s and rad/s^2 at once. gain = 1, offset = 0 gives the paper's form.
+template <class Scalar, std::size_t N, std::size_t L>
+struct RbfNetwork {
+  static constexpr std::size_t kInputs = 3 * N;  ///< dim of x_d
+  static constexpr std::size_t kCapacity = L;
+
+  std::size_t count = L;                                 ///< active centres, 1..L
+  Vec<Scalar, kInputs> offset = filled<Scalar, kInputs>(Scalar(0));  ///< subtracted from x
+  Vec<Scalar, kInputs> gain = filled<Scalar, kInputs>(Scalar(1));    ///< multiplies x - offset
+  std::array<Vec<Scalar, kInputs>, L> centre{};          ///< mu_k, in scaled coordinates
+  Vec<Scalar, L> width = filled<Scalar, L>(Scalar(1));   ///< lambda_k > 0, scaled coordinates
+
+  /// Ok, or InvalidNetwork when count is 0 or above L, a width is not finite and > 0, a gain
+  /// is not finite and > 0, or an offset/centre entry is not finite.
+  [[nodiscard]] Status validate() const {
+    if (count == 0 || count > L) return Status::InvalidNetwork;
+    for (std::size_t j = 0; j < kInputs; ++j)
+      if (!math::isfinite(gain[j]) || !(gain[j] > Scalar(0)) || !math::isfinite(offset[j]))
+        return Status::InvalidNetwork;
+    for (std::size_t k = 0; k < count; ++k) {
+      if (!math::isfinite(width[k]) || !(width[k] > Scalar(0))) return Status::InvalidNetwork;
+      for (std::size_t j = 0; j < kInputs; ++j)
+        if (!math::isfinite(centre[k][j])) return Status::InvalidNetwork;
+    }
+    return Status::Ok;
+  }
+
+  /// Scaled input x~ = (x - offset) .* gain.
+  Vec<Scalar, kInputs> scale(const Vec<Scalar, kInputs>& x) const {
+    Vec<Scalar, kInputs> y{};
+    for (std::size_t j = 0; j < kInputs; ++j) y[j] = (x[j] - offset[j]) * gain[j];
+    return y;
+  }
+
+  /// Network input x_d = [q_d; qd_d; qdd_d] (rad, rad/s, rad/s^2).
+  static Vec<Scalar, kInputs> input(const Vec<Scalar, N>& q_d, const Vec<Scalar, N>& qd_d,
+                                    const Vec<Scalar, N>& qdd_d) {
+    Vec<Scalar, kInputs> x{};
+    for (std::size_t i = 0; i < N; ++i) {
+      x[i] = q_d[i];
+      x[N + i] = qd_d[i];
+      x[2 * N + i] = qdd_d[i];
+    }
+    return x;
+  }
+
+  /// (3): sigma(x) in (0, 1]^count; entries from `count` to L-1 are set to 0.
+  void evaluate(const Vec<Scalar, kInputs>& x, Vec<Scalar, L>& sigma) const {
+    const Vec<Scalar, kInputs> xs = scale(x);
+    for (std::size_t k = 0; k < L; ++k) {
+      if (k >= count) {
+        sigma[k] = Scalar(0);
+        continue;
+      }
+      Scalar d2{0};
+      for (std::size_t j = 0; j < kInputs; ++j) {
+        const Scalar d = xs[j] - centre[k][j];
+        d2 += d * d;
+      }
+      sigma[k] = math::exp(-d2 / (width[k] * width[k]));
+    }
+  }
+
+  /// Same width lambda for every active centre.
+  void set_width(Scalar lambda) {
+    for (auto& w : width) w = lambda;
+  }
+
+  /// Place centres on a regular grid over the box [lo, hi] (raw input units): `per_dim[j]`
+  /// points along dimension j (1 means the box midpoint). Returns InvalidNetwork when the
+  /// grid has more than L points or a count is 0; `count` becomes the number of points.
+  [[nodiscard]] Status place_on_grid(const Vec<Scalar, kInputs>& lo, const Vec<Scalar, kInputs>& hi,
+                                     const std::array<std::size_t, kInputs>& per_dim) {
+    std::size_t total = 1;
+    for (std::size_t j = 0; j < kInputs; ++j) {
+      if (per_dim[j] == 0) return Status::InvalidNetwork;
+      total *= per_dim[j];
+      if (total > L) return Status::InvalidNetwork;
+    }
+    for (std::size_t k = 0; k < total; ++k) {
+      // Mixed-radix digits of k give the grid index along each dimension.
+      std::size_t rest = k;
+      Vec<Scalar, kInputs> p{};
+      for (std::size_t j = 0; j < kInputs; ++j) {
+        const std::size_t idx = rest % per_dim[j];
+        rest /= per_dim[j];
+        const Scalar f = per_dim[j] == 1 ? Scalar(0.5)
+                                         : static_cast<Scalar>(idx) / static_cast<Scalar>(per_dim[j] - 1);
+        p[j] = lo[j] + f * (hi[j] - lo[j]);
+      }
+      centre[k] = scale(p);
+    }
+    count = total;
+    return Status::Ok;
+  }
+
+  /// Place `n` centres (1..L) at x_d(t0 + k T / n), k = 0..n-1, along a desired trajectory of
+  /// period T (s). `xd(t)` returns the raw network input at time t.
+  template <class Fn>
+  [[nodiscard]] Status place_along(Fn&& xd, Scalar t0, Scalar period, std::size_t n) {
+    if (n == 0 || n > L || !(period > Scalar(0))) return Status::InvalidNetwork;
+    for (std::size_t k = 0; k < n; ++k)
+      centre[k] = scale(xd(t0 + period * static_cast<Scalar>(k) / static_cast<Scalar>(n)));
+    count = n;
+    return Status::Ok;
+  }
+
+  /// Lipschitz constant of x~ -> ||sigma(x~)|| in scaled coordinates:
+  /// ||grad sigma_k|| <= sqrt(2/e) / lambda_k, so Lip <= sqrt(sum_k 2 / (e lambda_k^2)).
+  Scalar norm_lipschitz() const {
+    Scalar s{0};
+    for (std::size_t k = 0; k < count; ++k)
+      s += Scalar(2) / (Scalar(2.718281828459045) * width[k] * width[k]);
+    return math::sqrt(s);
+  }
+};
+
+/// Upper estimate of sup_t ||sigma(x_d(t))|| over [t0, t1]: the largest sampled norm at step dt
+/// plus the Lipschitz margin over half the largest scaled step between samples (the chord; it
+/// equals the arc length to O(dt^2)). Never above sqrt(count). `xd(t)` returns the raw input.
+template <class Scalar, std::size_t N, std::size_t L, class Fn>
+Scalar sigma_norm_sup(const RbfNetwork<Scalar, N, L>& net, Fn&& xd, Scalar t0, Scalar t1, Scalar dt) {
+  constexpr std::size_t D = RbfNetwork<Scalar, N, L>::kInputs;
+  Vec<Scalar, L> sigma{};
+  Scalar best{0};
+  Scalar max_step{0};
+  Vec<Scalar, D> prev = net.scale(xd(t0));
+  for (Scalar t = t0; t <= t1; t += dt) {
+    const Vec<Scalar, D> x = xd(t);
+    net.evaluate(x, sigma);
+    best = math::max(best, math::sqrt(dot(sigma, sigma)));
+    const Vec<Scalar, D> xs = net.scale(x);
+    Scalar d2{0};
+    for (std::size_t j = 0; j < D; ++j) d2 += (xs[j] - prev[j]) * (xs[j] - prev[j]);
+    max_step = math::max(max_step, math::sqrt(d2));
+    prev = xs;
+  }
+  const Scalar est = best + net.norm_lipschitz() * max_step * Scalar(0.5);
+  return math::min(est, math::sqrt(static_cast<Scalar>(net.count)));
+}
+
+}  // namespace snarc::core

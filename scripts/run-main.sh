@@ -1,0 +1,8 @@
+#!/usr/bin/env bash
+# Sets up, builds (Release) and runs the main job on the built-in default scenario.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/setup.sh
+cmake --preset release
+cmake --build --preset release
+./build/release/snarc_quickstart

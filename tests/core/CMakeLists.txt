@@ -1,0 +1,15 @@
+snarc_add_test(test_core_saturation SOURCES test_saturation.cpp LIBS snarc::core)
+snarc_add_test(test_core_rbf SOURCES test_rbf.cpp LIBS snarc::core)
+snarc_add_test(test_core_projection SOURCES test_projection.cpp LIBS snarc::core)
+snarc_add_test(test_core_observer SOURCES test_observer.cpp LIBS snarc::core)
+snarc_add_test(test_core_controller SOURCES test_controller.cpp LIBS snarc::core)
+snarc_add_test(test_core_certificate SOURCES test_certificate.cpp LIBS snarc::core)
+snarc_add_test(test_core_allocation SOURCES test_allocation.cpp LIBS snarc::core)
+
+# The core must compile without exceptions and RTTI, with double promotion warned as an error:
+# this target fails the build if it does not. The test then runs the resulting program.
+add_executable(test_core_embedded_flags embedded_flags.cpp)
+target_link_libraries(test_core_embedded_flags PRIVATE snarc::core)
+target_compile_options(test_core_embedded_flags PRIVATE -fno-exceptions -fno-rtti -Wall -Wextra
+  -Wconversion -Wshadow -Wdouble-promotion -Werror)
+add_test(NAME core.embedded_flags COMMAND test_core_embedded_flags)

@@ -1,0 +1,71 @@
+// Velocity observer (15)-(16) alone, fed a known smooth q(t): z and qhat_dot - qd converge to
+// a small bound that shrinks as k_d grows.
+#include "snarc/core/observer.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <utility>
+
+using snarc::core::ObserverState;
+using snarc::core::Saturation;
+using snarc::core::SaturationKind;
+using snarc::core::Vec;
+
+namespace {
+struct Errors {
+  double z_max = 0, v_max = 0;  // over the last 2 s of a 10 s run
+};
+
+// Runs the observer at 1 kHz on q = 0.8 sin(1.3 t) + 0.2 sin(3 t) with q_d a different signal.
+Errors run(double kd) {
+  const std::array<Saturation<double>, 1> sat{Saturation<double>{SaturationKind::LinearTanh, 0.2, 0.1}};
+  const Vec<double, 1> lambda{30.0};
+  ObserverState<double, 1> st;
+  auto q = [](double t) { return 0.8 * std::sin(1.3 * t) + 0.2 * std::sin(3 * t); };
+  auto qd = [](double t) { return 1.04 * std::cos(1.3 * t) + 0.6 * std::cos(3 * t); };
+  auto qd_des = [](double t) { return 0.7 * std::cos(t); };
+  snarc::core::observer_reset(st, Vec<double, 1>{q(0)});
+  const double ts = 1e-4;
+  Errors e;
+  for (int k = 0; k < 100000; ++k) {
+    const double t = k * ts;
+    const auto o = snarc::core::observer_output(st, Vec<double, 1>{q(t)}, Vec<double, 1>{qd_des(t)}, lambda, kd, sat);
+    if (t >= 8.0) {
+      e.z_max = std::max(e.z_max, std::abs(o.z[0]));
+      e.v_max = std::max(e.v_max, std::abs(o.q_hat_dot[0] - qd(t)));
+    }
+    snarc::core::observer_advance(st, o, ts);
+  }
+  return e;
+}
+}  // namespace
+
+TEST(Observer, InitialConditions) {
+  ObserverState<double, 2> st;
+  st.integral = {3, 4};
+  snarc::core::observer_reset(st, Vec<double, 2>{0.1, -0.2});
+  EXPECT_EQ(st.q_hat, (Vec<double, 2>{0.1, -0.2}));
+  EXPECT_EQ(st.integral, (Vec<double, 2>{0, 0}));
+  // z(0) = 0, so qhat_dot(0) = qd_d(0).
+  const std::array<Saturation<double>, 2> sat{};
+  const auto o = snarc::core::observer_output(st, Vec<double, 2>{0.1, -0.2}, Vec<double, 2>{1.0, 2.0},
+                                              Vec<double, 2>{10, 10}, 5.0, sat);
+  EXPECT_EQ(o.z, (Vec<double, 2>{0, 0}));
+  EXPECT_EQ(o.q_hat_dot, (Vec<double, 2>{1.0, 2.0}));
+}
+
+TEST(Observer, ErrorsConvergeAndShrinkAsKdGrows) {
+  const Errors e10 = run(10.0), e40 = run(40.0), e160 = run(160.0);
+  // Small bounds: linear theory gives |z| <= max|q'' - qd_d''| / (k_d Lambda), with
+  // max|q'' - qd_d''| <= 1.352 + 1.8 + 0.7 < 3.9 rad/s^2 here.
+  for (auto [e, kd] : {std::pair{e10, 10.0}, std::pair{e40, 40.0}, std::pair{e160, 160.0}}) {
+    EXPECT_LT(e.z_max, 3.9 / (kd * 30.0)) << kd;
+  }
+  EXPECT_LT(e10.v_max, 0.2);
+  // Shrinking with k_d: linear theory gives |z| ~ |q'' - qd_d''| / (k_d Lambda).
+  EXPECT_LT(e40.z_max, 0.5 * e10.z_max);
+  EXPECT_LT(e160.z_max, 0.5 * e40.z_max);
+  EXPECT_LT(e40.v_max, 0.7 * e10.v_max);
+  EXPECT_LT(e160.v_max, 0.7 * e40.v_max);
+}
