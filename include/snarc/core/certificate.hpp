@@ -32,16 +32,16 @@ struct Certificate {
   }
 };
 
-/// Certificate of (10) for control saturations `sat`, weight set `ws` over `cols` active
-/// neurons, sup ||sigma(x_d(t))|| = sigma_sup and alpha_hat in [0, alpha_bar].
+/// Certificate of (10) for control saturations `sat`, weight set `ws`, sup ||sigma(x_d(t))||_2
+/// = sup2, sup ||sigma(x_d(t))||_1 = sup1, and alpha_hat in [0, alpha_bar].
 template <class Scalar, std::size_t N, std::size_t L>
 Certificate<Scalar, N> certify(const std::array<Saturation<Scalar>, N>& sat, const WeightSet<Scalar, N, L>& ws,
-                               Scalar sigma_sup, std::size_t cols, Scalar alpha_bar) {
+                               Scalar sup2, Scalar sup1, Scalar alpha_bar) {
   Certificate<Scalar, N> c{};
   c.bounded = true;
   for (std::size_t i = 0; i < N; ++i) {
     c.feedback[i] = sat[i].bounded() ? sat[i].bound() : std::numeric_limits<Scalar>::infinity();
-    c.network[i] = ws.output_bound(i, sigma_sup, cols);
+    c.network[i] = ws.output_bound(i, sup2, sup1);
     c.robust[i] = alpha_bar;
     c.bound[i] = c.feedback[i] + c.network[i] + c.robust[i];
     if (!sat[i].bounded()) c.bounded = false;

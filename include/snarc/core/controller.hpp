@@ -8,6 +8,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 
 #include "snarc/core/controller_params.hpp"
 #include "snarc/core/math.hpp"
@@ -140,14 +141,18 @@ template <class Scalar, std::size_t N, std::size_t L>
   const Vec<Scalar, N> k1v = mul(p.K1, v);
   for (std::size_t i = 0; i < N; ++i) tm.u_feedback[i] = -p.control_sat[i].value(k1v[i]);
 
-  // Network term -W_hat sigma(x_d) of (10), (3); sigma capped at the certified sup.
+  // Network term -W_hat sigma(x_d) of (10), (3); sigma scaled down if ever above the
+  // certified sups of its 2-norm and 1-norm, so the certificate holds for any input.
   p.network.evaluate(RbfNetwork<Scalar, N, L>::input(q_d, qd_d, qdd_d), st.sigma);
   Scalar sn = math::sqrt(dot(st.sigma, st.sigma));
-  const Scalar cap = p.effective_sigma_sup();
-  if (sn > cap) {
-    const Scalar c = cap / sn;
+  Scalar s1{0};
+  for (std::size_t k = 0; k < cols; ++k) s1 += st.sigma[k];
+  const Scalar cap2 = p.effective_sigma_sup(), cap1 = p.effective_sigma_sup1();
+  if (sn > cap2 || s1 > cap1) {
+    const Scalar c = math::min(sn > cap2 ? cap2 / sn : Scalar(1), s1 > cap1 ? cap1 / s1 : Scalar(1)) *
+                     (Scalar(1) - Scalar(4) * std::numeric_limits<Scalar>::epsilon());
     for (std::size_t k = 0; k < cols; ++k) st.sigma[k] *= c;
-    sn = cap;
+    sn *= c;
     ++st.sigma_cap_count;
   }
   tm.sigma_norm = sn;

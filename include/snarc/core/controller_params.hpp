@@ -78,6 +78,8 @@ struct ControllerParams {
   /// sup_t ||sigma(x_d(t))|| used by the certificate and enforced at run time (sigma is scaled
   /// down if ever larger). 0 means sqrt(count), the bound for any input.
   Scalar sigma_sup = Scalar(0);
+  /// sup_t ||sigma(x_d(t))||_1, used likewise for the Box set. 0 means count.
+  Scalar sigma_sup1 = Scalar(0);
   Vec<Scalar, N> output_limit = filled<Scalar, N>(Scalar(24));  ///< actuator limit per joint
   bool allow_uncertified = false;  ///< accept a certificate above output_limit (or unbounded)
   SafetyLimits<Scalar> safety{};
@@ -88,9 +90,15 @@ struct ControllerParams {
     return sigma_sup > Scalar(0) ? math::min(sigma_sup, all) : all;
   }
 
+  /// sigma_sup1 in effect.
+  Scalar effective_sigma_sup1() const {
+    const Scalar all = static_cast<Scalar>(network.count);
+    return sigma_sup1 > Scalar(0) ? math::min(sigma_sup1, all) : all;
+  }
+
   /// The a priori output bound of these parameters.
   Certificate<Scalar, N> certificate() const {
-    return certify(control_sat, weight_set, effective_sigma_sup(), network.count, alpha_bar);
+    return certify(control_sat, weight_set, effective_sigma_sup(), effective_sigma_sup1(), alpha_bar);
   }
 
   /// Ok, or the first rule broken; `joint` (if given) receives the offending joint index when
@@ -113,7 +121,8 @@ struct ControllerParams {
     if (Status s = network.validate(); !ok(s)) return s;
     if (Status s = weight_set.validate(); !ok(s)) return s;
     if (!math::isfinite(alpha_bar) || !(alpha_bar > Scalar(0)) || !math::isfinite(alpha0) ||
-        alpha0 < Scalar(0) || alpha0 > alpha_bar || !math::isfinite(sigma_sup) || sigma_sup < Scalar(0))
+        alpha0 < Scalar(0) || alpha0 > alpha_bar || !math::isfinite(sigma_sup) || sigma_sup < Scalar(0) ||
+        !math::isfinite(sigma_sup1) || sigma_sup1 < Scalar(0))
       return Status::InvalidProjectionBound;
     if (Status s = safety.validate(); !ok(s)) return s;
     if (Status s = check_condition_26(Lambda); !ok(s)) return s;

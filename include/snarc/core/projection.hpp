@@ -58,15 +58,15 @@ struct WeightSet {
     return Status::Ok;
   }
 
-  /// Bound on |(W sigma)_i| for any W in the set and ||sigma||_2 <= sigma_sup over `cols`
-  /// active columns: RowBall w_i s; Box b_i sqrt(cols) s (Cauchy-Schwarz); Frobenius w_F s.
-  Scalar output_bound(std::size_t i, Scalar sigma_sup, std::size_t cols) const {
+  /// Bound on |(W sigma)_i| for any W in the set when ||sigma||_2 <= sup2 and
+  /// ||sigma||_1 <= sup1: RowBall w_i sup2 (Cauchy-Schwarz); Box b_i sup1; Frobenius w_F sup2.
+  Scalar output_bound(std::size_t i, Scalar sup2, Scalar sup1) const {
     switch (kind) {
-      case WeightSetKind::RowBall: return bound[i] * sigma_sup;
-      case WeightSetKind::Box: return bound[i] * math::sqrt(static_cast<Scalar>(cols)) * sigma_sup;
-      case WeightSetKind::Frobenius: return bound[0] * sigma_sup;
+      case WeightSetKind::RowBall: return bound[i] * sup2;
+      case WeightSetKind::Box: return bound[i] * sup1;
+      case WeightSetKind::Frobenius: return bound[0] * sup2;
     }
-    return bound[i] * sigma_sup;
+    return bound[i] * sup2;
   }
 
   /// True when W is inside the set (with relative tolerance tol on the norms).

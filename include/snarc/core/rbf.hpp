@@ -121,6 +121,43 @@ struct RbfNetwork {
     return Status::Ok;
   }
 
+  /// Place `n` centres (1..L) at equal arc length, in scaled coordinates, along one period T
+  /// (s) of x_d(t): where x_d moves fast the centres are as dense as where it moves slowly, so
+  /// sum_k sigma_k(x_d(t)) stays nearly constant along the path. The curve is walked in
+  /// `samples` straight pieces (two passes, no storage).
+  template <class Fn>
+  [[nodiscard]] Status place_by_arc_length(Fn&& xd, Scalar t0, Scalar period, std::size_t n, std::size_t samples = 20000) {
+    if (n == 0 || n > L || !(period > Scalar(0)) || samples < n) return Status::InvalidNetwork;
+    const Scalar dt = period / static_cast<Scalar>(samples);
+    auto piece = [&](std::size_t k, Vec<Scalar, kInputs>& a, Vec<Scalar, kInputs>& b) {
+      a = scale(xd(t0 + dt * static_cast<Scalar>(k)));
+      b = scale(xd(t0 + dt * static_cast<Scalar>(k + 1)));
+      Scalar d2{0};
+      for (std::size_t j = 0; j < kInputs; ++j) d2 += (b[j] - a[j]) * (b[j] - a[j]);
+      return math::sqrt(d2);
+    };
+    // First pass: the length of one period.
+    Vec<Scalar, kInputs> a{}, b{};
+    Scalar total{0};
+    for (std::size_t k = 0; k < samples; ++k) total += piece(k, a, b);
+    if (!(total > Scalar(0))) return place_along(xd, t0, period, n);
+    // Second pass: a centre each total / n, interpolated within its piece.
+    const Scalar step = total / static_cast<Scalar>(n);
+    Scalar walked{0};
+    std::size_t placed = 0;
+    for (std::size_t k = 0; k < samples && placed < n; ++k) {
+      const Scalar len = piece(k, a, b);
+      while (placed < n && walked + len >= step * static_cast<Scalar>(placed)) {
+        const Scalar f = len > Scalar(0) ? (step * static_cast<Scalar>(placed) - walked) / len : Scalar(0);
+        for (std::size_t j = 0; j < kInputs; ++j) centre[placed][j] = a[j] + f * (b[j] - a[j]);
+        ++placed;
+      }
+      walked += len;
+    }
+    count = placed;
+    return placed == n ? Status::Ok : Status::InvalidNetwork;
+  }
+
   /// Lipschitz constant of x~ -> ||sigma(x~)|| in scaled coordinates:
   /// ||grad sigma_k|| <= sqrt(2/e) / lambda_k, so Lip <= sqrt(sum_k 2 / (e lambda_k^2)).
   Scalar norm_lipschitz() const {
@@ -129,30 +166,57 @@ struct RbfNetwork {
       s += Scalar(2) / (Scalar(2.718281828459045) * width[k] * width[k]);
     return math::sqrt(s);
   }
+
+  /// Lipschitz constant of x~ -> ||sigma(x~)||_1 = sum_k sigma_k: sum_k sqrt(2/e) / lambda_k.
+  Scalar norm1_lipschitz() const {
+    Scalar s{0};
+    for (std::size_t k = 0; k < count; ++k) s += Scalar(0.8577638849607068) / width[k];
+    return s;
+  }
+};
+
+/// Upper estimates of sup_t ||sigma(x_d(t))||_2 and ||.||_1 over [t0, t1].
+template <class Scalar>
+struct SigmaSup {
+  Scalar two = Scalar(0);
+  Scalar one = Scalar(0);
 };
 
 /// Upper estimate of sup_t ||sigma(x_d(t))|| over [t0, t1]: the largest sampled norm at step dt
 /// plus the Lipschitz margin over half the largest scaled step between samples (the chord; it
-/// equals the arc length to O(dt^2)). Never above sqrt(count). `xd(t)` returns the raw input.
+/// equals the arc length to O(dt^2)). Never above sqrt(count) (2-norm) or count (1-norm).
+/// `xd(t)` returns the raw input.
 template <class Scalar, std::size_t N, std::size_t L, class Fn>
-Scalar sigma_norm_sup(const RbfNetwork<Scalar, N, L>& net, Fn&& xd, Scalar t0, Scalar t1, Scalar dt) {
+SigmaSup<Scalar> sigma_sups(const RbfNetwork<Scalar, N, L>& net, Fn&& xd, Scalar t0, Scalar t1, Scalar dt) {
   constexpr std::size_t D = RbfNetwork<Scalar, N, L>::kInputs;
   Vec<Scalar, L> sigma{};
-  Scalar best{0};
+  Scalar best{0}, best1{0};
   Scalar max_step{0};
   Vec<Scalar, D> prev = net.scale(xd(t0));
   for (Scalar t = t0; t <= t1; t += dt) {
     const Vec<Scalar, D> x = xd(t);
     net.evaluate(x, sigma);
     best = math::max(best, math::sqrt(dot(sigma, sigma)));
+    Scalar s1{0};
+    for (std::size_t k = 0; k < net.count; ++k) s1 += sigma[k];
+    best1 = math::max(best1, s1);
     const Vec<Scalar, D> xs = net.scale(x);
     Scalar d2{0};
     for (std::size_t j = 0; j < D; ++j) d2 += (xs[j] - prev[j]) * (xs[j] - prev[j]);
     max_step = math::max(max_step, math::sqrt(d2));
     prev = xs;
   }
-  const Scalar est = best + net.norm_lipschitz() * max_step * Scalar(0.5);
-  return math::min(est, math::sqrt(static_cast<Scalar>(net.count)));
+  const Scalar half = max_step * Scalar(0.5);
+  SigmaSup<Scalar> out;
+  out.two = math::min(best + net.norm_lipschitz() * half, math::sqrt(static_cast<Scalar>(net.count)));
+  out.one = math::min(best1 + net.norm1_lipschitz() * half, static_cast<Scalar>(net.count));
+  return out;
+}
+
+/// The 2-norm part of sigma_sups().
+template <class Scalar, std::size_t N, std::size_t L, class Fn>
+Scalar sigma_norm_sup(const RbfNetwork<Scalar, N, L>& net, Fn&& xd, Scalar t0, Scalar t1, Scalar dt) {
+  return sigma_sups(net, xd, t0, t1, dt).two;
 }
 
 }  // namespace snarc::core

@@ -1,0 +1,42 @@
+// Reports of a comparison: indices as JSON and as a Markdown table laid out like the paper's
+// Table I, time series as CSV, and figures (analogues of Figs. 5-7 plus an overlay).
+// Files are written atomically: to a temporary file in the same folder, then renamed.
+#pragma once
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "snarc/sim/results.hpp"
+#include "snarc/sim/scenario.hpp"
+
+namespace snarc::report {
+
+/// {"scenario": ..., "units": {...}, "controllers": [{"name", "type", "certified",
+///  "joints": [{"rms_e", "rms_u", "e_M", "e_f", "u_peak", ...}], ...}]} (SI units).
+std::string indices_json(const sim::Scenario& s, const std::vector<sim::RunResult>& runs);
+
+/// Markdown table: one row per index, two columns (joints) per controller, as Table I.
+std::string markdown_table(const sim::Scenario& s, const std::vector<sim::RunResult>& runs);
+
+/// CSV of one run's series: t, then per joint q, q_d, e, q_meas, q_hat, q_hat_dot, u_cmd,
+/// u_applied, w_norm, then alpha (and x, y, x_d, y_d for planar arms). u_unit labels the
+/// command columns ("V", or "N m" when the motors are disabled). NaN is an empty field.
+std::string series_csv(const sim::RunResult& run, std::string_view u_unit = "V");
+
+struct FigureResult {
+  bool made = false;      ///< false: skipped (message says why, e.g. gnuplot not installed)
+  std::string message;
+  std::vector<std::string> files;
+};
+
+/// Writes PNG and SVG figures into dir (which must exist): per controller (a) desired and
+/// actual task path, (b) a magnified part, (c) control signals, (d) tracking errors; plus one
+/// overlay comparing the controllers. Never throws for a missing plotting tool.
+FigureResult make_figures(const std::string& dir, const sim::Scenario& s, const std::vector<sim::RunResult>& runs);
+
+/// Writes text to path atomically (temp file + rename). Throws std::runtime_error naming the
+/// path on failure; never leaves a half-written file at path.
+void write_file_atomic(const std::string& path, const std::string& text);
+
+}  // namespace snarc::report

@@ -1,0 +1,55 @@
+// What a closed-loop run produces: recorded time series and the indices of section 4-3.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace snarc::sim {
+
+/// Time series of one run, sample k at t[k]. Per-joint columns are stored row-major with
+/// stride N: value of joint i at sample k is col[k * N + i].
+struct Series {
+  std::size_t joints = 0;
+  std::vector<double> t;                 ///< s
+  std::vector<double> q, q_d, e;         ///< rad (q is the true position)
+  std::vector<double> q_meas;            ///< rad, what the controller saw
+  std::vector<double> q_hat, q_hat_dot;  ///< observer (rad, rad/s); NaN for baselines without one
+  std::vector<double> u_cmd, u_applied;  ///< V (or N m)
+  std::vector<double> w_norm;            ///< ||W_hat_i|| per joint (NaN for baselines)
+  std::vector<double> alpha;             ///< alpha_hat per sample (NaN for baselines)
+  bool has_task = false;                 ///< planar 2-link: end-effector positions recorded
+  std::vector<double> p, p_d;            ///< m, stride 2 (x, y)
+};
+
+/// Indices of one joint (section 4-3 of the paper, plus a few more). SI units.
+struct JointIndices {
+  double rms_e = 0;           ///< rad
+  double rms_u = 0;           ///< V, of the commanded signal
+  double e_M = 0;             ///< max |e| over the run, rad
+  double e_f = 0;             ///< max |e| over the final T_L, rad
+  double u_peak_cmd = 0;      ///< max |u| commanded, V
+  double u_peak_applied = 0;  ///< max |u| applied (after clamp and PWM), V
+  double frac_at_limit = 0;   ///< fraction of samples with |u_applied| at the limit
+  double tv_per_s = 0;        ///< total variation of u_cmd per second, V/s (smoothness)
+};
+
+struct RunResult {
+  std::string controller;            ///< name from the scenario
+  std::string type;                  ///< "snarc", "pd", "computed_torque"
+  std::vector<JointIndices> joints;
+  bool has_task = false;
+  double task_rms_mm = 0, task_max_mm = 0;        ///< over the run
+  double task_final_max_mm = 0;                   ///< over the final T_L
+  bool certified = false;            ///< snarc: bound <= limit on every joint
+  std::vector<double> certified_bound;            ///< snarc: per joint (inf when unbounded)
+  std::uint64_t clamp_count = 0;     ///< outputs clamped by the safety net
+  std::uint64_t rejected_samples = 0;
+  bool completed = true;             ///< false: stopped early (see error)
+  std::string error;                 ///< why it stopped (divergence: when and which joint)
+  double t_end = 0;                  ///< s, last simulated time
+  Series series;
+};
+
+}  // namespace snarc::sim
