@@ -1,0 +1,59 @@
+// Soft-float library timing: each function over 64 arguments in [-8, 2], mean and max.
+#include "libm_bench.hpp"
+
+#include <cmath>
+#include <cstdint>
+
+#include "instr_count.hpp"
+#include "line.hpp"
+
+namespace snarc::fw::libm_bench {
+namespace {
+
+// Inputs and outputs behind volatile, so nothing is folded or hoisted.
+volatile float g_xf = 0.0f;
+volatile float g_yf = 0.0f;
+volatile double g_xd = 0.0;
+volatile double g_yd = 0.0;
+volatile float g_af = 1.25f;
+volatile float g_bf = 0.75f;
+
+__attribute__((noinline)) void call_expf(void*) { g_yf = expf(g_xf); }
+__attribute__((noinline)) void call_tanhf(void*) { g_yf = tanhf(g_xf); }
+__attribute__((noinline)) void call_exp(void*) { g_yd = std::exp(g_xd); }
+__attribute__((noinline)) void call_tanh(void*) { g_yd = std::tanh(g_xd); }
+__attribute__((noinline)) void call_fma(void*) { g_yf = g_af * g_bf + g_xf; }
+__attribute__((noinline)) void call_load_store(void*) { g_yf = g_xf; }
+
+// Mean and max over the sweep, minus the volatile load/store measured by call_load_store.
+void sweep(const char* name, void (*fn)(void*), std::uint32_t base) {
+  constexpr int kCount = 64;
+  std::uint64_t sum = 0;
+  std::uint32_t worst = 0;
+  for (int k = 0; k < kCount; ++k) {
+    const float x = -8.0f + 10.0f * static_cast<float>(k) / static_cast<float>(kCount - 1);
+    g_xf = x;
+    g_xd = static_cast<double>(x);
+    const std::uint32_t raw = icount::instructions(fn, nullptr);
+    const std::uint32_t n = raw > base ? raw - base : 0u;
+    sum += n;
+    worst = n > worst ? n : worst;
+  }
+  Line{}.str("libm.").str(name).str(": mean ")
+      .fixed(static_cast<double>(sum) / kCount, 1).str(" max ").num(worst).emit();
+}
+
+}  // namespace
+
+void run_and_report() {
+  // Instructions of the function call and the volatile argument load / result store.
+  const std::uint32_t base = icount::instructions(call_load_store, nullptr);
+  Line{}.str("libm.call_overhead: ").num(base).emit();
+  sweep("expf", call_expf, base);
+  sweep("tanhf", call_tanhf, base);
+  sweep("exp", call_exp, base);
+  sweep("tanh", call_tanh, base);
+  sweep("fmul_fadd", call_fma, base);
+}
+
+}  // namespace snarc::fw::libm_bench

@@ -1,0 +1,38 @@
+// Benchmark image for QEMU (run with -icount shift=10): calibrates the instruction counter,
+// times the soft-float library and the controller step for ell = 16, 32, 64, and prints one
+// "key: value" per line. Exit status 0 when the calibration holds and every step succeeded.
+#include "calibration.hpp"
+#include "controller_bench.hpp"
+#include "instr_count.hpp"
+#include "libm_bench.hpp"
+#include "line.hpp"
+#include "platform.hpp"
+
+namespace {
+
+using namespace snarc::fw;
+
+// Controllers and their parameters are large: static storage, not the stack.
+FwController<16> g_c16;
+FwController<32> g_c32;
+FwController<64> g_c64;
+snarc::core::ControllerParams<Scalar, kN, 16> g_p16;
+snarc::core::ControllerParams<Scalar, kN, 32> g_p32;
+snarc::core::ControllerParams<Scalar, kN, 64> g_p64;
+
+}  // namespace
+
+extern "C" int app_main() {
+  Line{}.str("snarc-fw bench: start").emit();
+  icount::start_free_running();
+  // The counter must match the known counts, or no other number here means anything.
+  const bool calibrated = calibration::run_and_report();
+  libm_bench::run_and_report();
+  // The controller step per network size.
+  bool steps_ok = controller_bench::run_and_report<16>(g_c16, g_p16);
+  steps_ok = controller_bench::run_and_report<32>(g_c32, g_p32) && steps_ok;
+  steps_ok = controller_bench::run_and_report<64>(g_c64, g_p64) && steps_ok;
+  const bool ok = calibrated && steps_ok;
+  Line{}.str("snarc-fw bench: ").str(ok ? "ok" : (calibrated ? "STEP FAILED" : "CALIBRATION FAILED")).emit();
+  return ok ? 0 : 1;
+}

@@ -1,0 +1,75 @@
+// Processor-in-the-loop image: the controller (float, N = 2, ell = SNARC_FW_ELL) runs from
+// the sample interrupt for 10 s against the board (on QEMU: the simulated arm), then prints
+// the paper's indices and the per-step instruction counts and exits with 0 when all is well.
+#include "control_loop.hpp"
+#include "cortex_m.hpp"
+#include "instr_count.hpp"
+#include "line.hpp"
+#include "platform.hpp"
+#if SNARC_FW_QEMU
+#include "board_qemu_sim.hpp"
+#endif
+
+#ifndef SNARC_FW_ELL
+#define SNARC_FW_ELL 32
+#endif
+
+namespace {
+
+using namespace snarc::fw;
+constexpr double kDuration = 10.0;    // s
+constexpr double kFinalWindow = 2.0;  // T_L, s
+
+// The loop object lives in .bss; the interrupt reaches it through this trampoline.
+ControlLoop<SNARC_FW_ELL> g_loop{Figure8{}, kDuration, kFinalWindow};
+void on_sample() { g_loop.on_sample(); }
+
+// "name.joint: value" lines of one index.
+void print_index(const char* name, double j0, double j1, int decimals) {
+  Line{}.str("loop.").str(name).str(": ").fixed(j0, decimals).str(" ").fixed(j1, decimals).emit();
+}
+
+}  // namespace
+
+extern "C" int app_main() {
+  Line{}.str("snarc-fw loop: ell=").num(SNARC_FW_ELL).str(" T=").fixed(kDuration, 1).str(" s").emit();
+  icount::start_free_running();
+  icount::calibrate();
+  if (const auto s = g_loop.init(); !snarc::core::ok(s)) {
+    Line{}.str("snarc-fw loop: init failed: ").str(snarc::core::to_string(s)).emit();
+    return 2;
+  }
+#if SNARC_FW_QEMU
+  sim::set_initial_state(g_loop.home());
+#endif
+  // Run: the sample interrupt does all the work, the main thread sleeps.
+  board::start(hw::kSampleHz, on_sample);
+  while (!g_loop.done()) cm3::wait_for_interrupt();
+
+  // Indices, per joint: rad and V.
+  const auto& ix = g_loop.indices();
+  Line{}.str("loop.samples: ").num(static_cast<std::int64_t>(ix.samples())).emit();
+  print_index("rms_e_rad", ix.rms_e(0), ix.rms_e(1), 6);
+  print_index("rms_u_V", ix.rms_u(0), ix.rms_u(1), 6);
+  print_index("e_M_rad", ix.e_max(0), ix.e_max(1), 6);
+  print_index("e_f_rad", ix.e_final(0), ix.e_final(1), 6);
+  // Cost per sample, in instructions.
+  const auto& st = g_loop.step_instructions();
+  const auto& rf = g_loop.reference_instructions();
+  Line{}.str("loop.step_instructions: mean ").fixed(st.mean(), 1).str(" max ").num(st.max).emit();
+  Line{}.str("loop.reference_instructions: mean ").fixed(rf.mean(), 1).str(" max ").num(rf.max).emit();
+  Line{}.str("loop.rejected: ").num(g_loop.rejected()).emit();
+  bool ok = g_loop.rejected() == 0;
+#if SNARC_FW_QEMU
+  // Real-time check against the Due's cycles per sample, and the emulation's own health.
+  const std::uint32_t worst = qemu_board::handler_max_instructions();
+  const std::uint32_t budget = qemu_board::budget_instructions();
+  Line{}.str("loop.handler_instructions_max: ").num(worst).str(" budget ").num(budget)
+      .str(" load ").fixed(100.0 * worst / budget, 1).str(" %").emit();
+  Line{}.str("loop.overruns: ").num(qemu_board::overruns()).emit();
+  Line{}.str("loop.plant_errors: ").num(sim::plant_errors()).emit();
+  ok = ok && qemu_board::overruns() == 0 && sim::plant_errors() == 0;
+#endif
+  Line{}.str("snarc-fw loop: ").str(ok ? "ok" : "FAILED").emit();
+  return ok ? 0 : 1;
+}
