@@ -39,6 +39,10 @@ if(SNARC_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 
+if(SNARC_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
+endif()
+
 if(SNARC_BUILD_BENCH)
   add_subdirectory(bench)
 endif()

@@ -1,0 +1,19 @@
+# Reports of a comparison (snarc::report): indices as JSON and Markdown, series as CSV,
+# figures through gnuplot (run as an external program when it is on PATH), atomic writes.
+add_library(snarc_report STATIC
+  format.cpp
+  json_writer.cpp
+  indices_json.cpp
+  markdown_table.cpp
+  series_csv.cpp
+  atomic_write.cpp
+  gnuplot.cpp
+  figure_run.cpp
+  figure_overlay.cpp
+  figures.cpp)
+add_library(snarc::report ALIAS snarc_report)
+target_include_directories(snarc_report PUBLIC ${PROJECT_SOURCE_DIR}/include)
+target_compile_features(snarc_report PUBLIC cxx_std_20)
+# The scenario header includes core and plant headers.
+target_link_libraries(snarc_report PUBLIC snarc::core snarc::plant)
+snarc_set_warnings(snarc_report)

@@ -1,0 +1,243 @@
+// Running gnuplot and feeding it data.
+#include "gnuplot.hpp"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <sstream>
+#include <system_error>
+
+namespace snarc::report::detail {
+
+namespace fs = std::filesystem;
+
+// Search PATH like a shell would (an empty PATH finds nothing).
+std::string find_on_path(std::string_view program) {
+  const char* path = std::getenv("PATH");
+  if (path == nullptr) return {};
+  std::string_view rest(path);
+  while (!rest.empty()) {
+    const std::size_t colon = rest.find(':');
+    std::string entry(rest.substr(0, colon));
+    rest = colon == std::string_view::npos ? std::string_view() : rest.substr(colon + 1);
+    if (entry.empty()) continue;
+    const std::string candidate = entry + "/" + std::string(program);
+    std::error_code ec;
+    if (fs::is_regular_file(candidate, ec) && ::access(candidate.c_str(), X_OK) == 0) return candidate;
+  }
+  return {};
+}
+
+// Single quotes: gnuplot takes the text literally, '' is a quote.
+std::string gp_quote(std::string_view s) {
+  std::string out = "'";
+  for (const char c : s) {
+    if (c == '\'') out.push_back('\'');
+    if (c != '\n' && c != '\r') out.push_back(c);
+  }
+  return out + "'";
+}
+
+namespace {
+
+// A POSIX shell single-quoted word.
+std::string sh_quote(std::string_view s) {
+  std::string out = "'";
+  for (const char c : s) {
+    if (c == '\'')
+      out += "'\\''";
+    else
+      out.push_back(c);
+  }
+  return out + "'";
+}
+
+// The last part of a text file (gnuplot's messages).
+std::string tail_of(const std::string& path, std::size_t max_chars) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  std::string s = ss.str();
+  if (s.size() > max_chars) s = "..." + s.substr(s.size() - max_chars);
+  while (!s.empty() && (s.back() == '\n' || s.back() == ' ')) s.pop_back();
+  return s;
+}
+
+}  // namespace
+
+// Bounds-checked element access.
+double ColumnView::at(std::size_t k) const {
+  const std::size_t i = k * stride + index;
+  if (v == nullptr || i >= v->size()) return std::numeric_limits<double>::quiet_NaN();
+  return (*v)[i];
+}
+
+// Every m-th sample, the last one included.
+Curve decimate_stride(const ColumnView& x, const ColumnView& y, std::size_t k0, std::size_t k1,
+                      std::size_t max_points) {
+  Curve c;
+  if (k1 <= k0 || max_points < 2) return c;
+  const std::size_t n = k1 - k0;
+  const std::size_t m = std::max<std::size_t>(1, (n + max_points - 2) / (max_points - 1));
+  const auto add = [&](std::size_t k) {
+    const double xv = x.at(k), yv = y.at(k);
+    if (std::isfinite(xv) && std::isfinite(yv)) {
+      c.x.push_back(xv);
+      c.y.push_back(yv);
+    }
+  };
+  for (std::size_t k = k0; k < k1; k += m) add(k);
+  if ((n - 1) % m != 0) add(k1 - 1);
+  return c;
+}
+
+// Min and max of each bucket (or max |y|), in time order.
+Curve decimate_envelope(const ColumnView& t, const ColumnView& y, std::size_t k0, std::size_t k1,
+                        std::size_t max_points, bool abs_max) {
+  Curve c;
+  if (k1 <= k0) return c;
+  const std::size_t n = k1 - k0;
+  const auto value = [&](std::size_t k) { return abs_max ? std::fabs(y.at(k)) : y.at(k); };
+  const auto add = [&](std::size_t k) {
+    const double tv = t.at(k), yv = value(k);
+    if (std::isfinite(tv) && std::isfinite(yv)) {
+      c.x.push_back(tv);
+      c.y.push_back(yv);
+    }
+  };
+  if (n <= max_points) {
+    for (std::size_t k = k0; k < k1; ++k) add(k);
+    return c;
+  }
+  const std::size_t per_bucket = abs_max ? 1 : 2;
+  const std::size_t buckets = std::max<std::size_t>(1, max_points / per_bucket);
+  for (std::size_t b = 0; b < buckets; ++b) {
+    const std::size_t a = k0 + b * n / buckets, e = k0 + (b + 1) * n / buckets;
+    std::size_t kmin = a, kmax = a;
+    bool any = false;
+    for (std::size_t k = a; k < e; ++k) {
+      const double v = value(k);
+      if (!std::isfinite(v)) continue;
+      if (!any || v < value(kmin)) kmin = k;
+      if (!any || v > value(kmax)) kmax = k;
+      any = true;
+    }
+    if (!any) continue;
+    if (abs_max) {
+      add(kmax);
+    } else {
+      add(std::min(kmin, kmax));
+      if (kmin != kmax) add(std::max(kmin, kmax));
+    }
+  }
+  return c;
+}
+
+// Running extent: lo and hi start as NaN and grow with every finite point.
+void y_extent(const Curve& c, double& lo, double& hi) {
+  for (const double y : c.y) {
+    if (!(y >= lo)) lo = std::isnan(lo) ? y : std::min(lo, y);
+    if (!(y <= hi)) hi = std::isnan(hi) ? y : std::max(hi, y);
+  }
+}
+
+// 5 % margin below, 25 % above (where the key goes).
+std::string yrange_with_key_room(double lo, double hi) {
+  if (!std::isfinite(lo) || !std::isfinite(hi)) return "set autoscale y\n";
+  const double span = hi > lo ? hi - lo : std::max(1.0, std::fabs(hi));
+  std::array<char, 96> buf{};
+  std::snprintf(buf.data(), buf.size(), "set yrange [%.9g:%.9g]\n", lo - 0.05 * span, hi + 0.25 * span);
+  return buf.data();
+}
+
+// Inline data: nine significant digits are plenty for a plot.
+void append_datablock(std::string& script, std::string_view name, const Curve& c) {
+  script += "$";
+  script += name;
+  script += " << EOD\n";
+  std::array<char, 64> buf{};
+  for (std::size_t i = 0; i < c.x.size(); ++i) {
+    std::snprintf(buf.data(), buf.size(), "%.9g %.9g\n", c.x[i], c.y[i]);
+    script += buf.data();
+  }
+  script += "EOD\n";
+}
+
+// Same drawing for both terminals; noenhanced keeps names with '_' literal.
+std::string two_terminal_script(const FigureParts& parts, bool cairo, const std::string& png_path,
+                                const std::string& svg_path) {
+  const std::string size = std::to_string(parts.width) + "," + std::to_string(parts.height);
+  std::string out = "set encoding utf8\n" + parts.data;
+  out += cairo ? "set terminal pngcairo noenhanced size " + size + " font 'Sans,11' linewidth 1\n"
+               : "set terminal png noenhanced size " + size + "\n";
+  out += "set output " + gp_quote(png_path) + "\n" + parts.body;
+  out += "set terminal svg noenhanced size " + size + " font 'Sans,11' background '#ffffff'\n";
+  out += "set output " + gp_quote(svg_path) + "\n" + parts.body + "unset output\n";
+  return out;
+}
+
+// Colour-blind-friendly palettes (Okabe-Ito order).
+const char* joint_color(std::size_t j) {
+  static constexpr std::array<const char*, 4> c{"#0072B2", "#D55E00", "#009E73", "#CC79A7"};
+  return c[j % c.size()];
+}
+const char* series_color(std::size_t i) {
+  static constexpr std::array<const char*, 7> c{"#0072B2", "#D55E00", "#009E73", "#CC79A7",
+                                                "#E69F00", "#56B4E9", "#000000"};
+  return c[i % c.size()];
+}
+
+// The final T_L of the run.
+std::size_t final_window_start(const std::vector<double>& t, double window) {
+  if (t.empty()) return 0;
+  if (!(window > 0)) return t.size() - std::max<std::size_t>(1, t.size() / 10);
+  const double from = t.back() - window;
+  const auto it = std::lower_bound(t.begin(), t.end(), from);
+  const std::size_t k = static_cast<std::size_t>(it - t.begin());
+  return std::min(k, t.size() - 1);
+}
+
+// Script to a temporary file, gnuplot's output to a log; outputs renamed when all exist.
+std::string run_gnuplot(const std::string& gnuplot, const std::string& dir, const FigureJob& job) {
+  const std::string stem = (fs::path(dir) / (".snarc_gnuplot." + std::to_string(::getpid()))).string();
+  const std::string script_path = stem + ".gp", log_path = stem + ".log";
+  const auto cleanup = [&] {
+    std::error_code ec;
+    fs::remove(script_path, ec);
+    fs::remove(log_path, ec);
+    for (const std::string& t : job.tmp_paths) fs::remove(t, ec);
+  };
+  {
+    std::ofstream out(script_path, std::ios::binary);
+    out << job.script;
+    if (!out.flush()) {
+      cleanup();
+      return "cannot write the gnuplot script " + script_path;
+    }
+  }
+  const std::string cmd = sh_quote(gnuplot) + " " + sh_quote(script_path) + " >" + sh_quote(log_path) + " 2>&1";
+  const int status = std::system(cmd.c_str());
+  std::string message;
+  if (status != 0) message = "gnuplot failed (status " + std::to_string(status) + "): " + tail_of(log_path, 600);
+  for (std::size_t i = 0; message.empty() && i < job.tmp_paths.size(); ++i) {
+    std::error_code ec;
+    if (!fs::is_regular_file(job.tmp_paths[i], ec) || fs::file_size(job.tmp_paths[i], ec) == 0)
+      message = "gnuplot wrote no " + job.final_paths[i] + ": " + tail_of(log_path, 600);
+  }
+  for (std::size_t i = 0; message.empty() && i < job.tmp_paths.size(); ++i) {
+    std::error_code ec;
+    fs::rename(job.tmp_paths[i], job.final_paths[i], ec);
+    if (ec) message = "cannot rename onto " + job.final_paths[i] + ": " + ec.message();
+  }
+  cleanup();
+  return message;
+}
+
+}  // namespace snarc::report::detail
