@@ -5,4 +5,4 @@ cd "$(dirname "$0")/.."
 bash scripts/setup.sh
 cmake --preset release
 cmake --build --preset release
-./build/release/snarc_quickstart
+./build/release/bin/snarc compare -o out/paper_scara

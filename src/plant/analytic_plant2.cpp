@@ -78,16 +78,16 @@ double AnalyticPlant2::joint_current(std::size_t k, const State& x, const Vec<2>
 // Right-hand side: motor torque, bias torques, friction solve, current rates.
 bool AnalyticPlant2::deriv(double t, const State& x, const Vec<2>& u, State& dx,
                            Vec<2>& tau) const {
-  Mat<2> M = arm_.M(x.q);
+  Mat<2> M{};
+  Vec<2> cqd{}, g{};
+  arm_.dynamics(x.q, x.qd, M, cqd, g);
   M[0][0] += jr_[0];
   M[1][1] += jr_[1];
-  const Vec<2> cqd = mul2(arm_.C(x.q, x.qd), x.qd);
-  const Vec<2> g = arm_.G(x.q);
   Vec<2> b{};
   for (std::size_t k = 0; k < 2; ++k) {
     const double ik = joint_current(k, x, u);
     tau[k] = p_.motors_enabled ? link_torque(p_.motor[k], ik) : 0.0;
-    b[k] = tau[k] - cqd[k] - dtot_[k] * x.qd[k] - g[k] - dist_[k](t);
+    b[k] = tau[k] - cqd[k] - dtot_[k] * x.qd[k] - g[k] - (dist_[k].active() ? dist_[k](t) : 0.0);
     const DcMotorParams& m = p_.motor[k];
     dx.i[k] = (p_.motors_enabled && m.Lm > 0.0) ? current_rate(m, u[k], x.i[k], x.qd[k]) : 0.0;
   }

@@ -50,6 +50,19 @@ Vec<2> Arm2::G(const Vec<2>& q) const {
   return {(p_.m1 * p_.lc1 + p_.m2 * p_.l1) * p_.g * c1 + g2, g2};
 }
 
+// M, C qd and G sharing the trigonometry of q2.
+void Arm2::dynamics(const Vec<2>& q, const Vec<2>& qd, Mat<2>& m, Vec<2>& cqd, Vec<2>& g) const {
+  const double c2 = std::cos(q[1]), s2 = std::sin(q[1]);
+  const double a = p_.m1 * p_.lc1 * p_.lc1 + p_.I1 + p_.m2 * (p_.l1 * p_.l1 + p_.lc2 * p_.lc2) + p_.I2;
+  const double b = p_.m2 * p_.l1 * p_.lc2;
+  const double d = p_.m2 * p_.lc2 * p_.lc2 + p_.I2;
+  const double m12 = d + b * c2;
+  m = {{{a + 2.0 * b * c2, m12}, {m12, d}}};
+  const double h = -b * s2;
+  cqd = {h * qd[1] * qd[0] + h * (qd[0] + qd[1]) * qd[1], -h * qd[0] * qd[0]};
+  g = G(q);
+}
+
 // V(q) = g (m1 y_c1 + m2 y_c2).
 double Arm2::potential(const Vec<2>& q) const {
   if (kind_ == ArmKind::Scara2) return 0.0;

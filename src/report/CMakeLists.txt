@@ -1,9 +1,11 @@
 # Reports of a comparison (snarc::report): indices as JSON and Markdown, series as CSV,
+# Monte Carlo summaries (JSON, Markdown, per-run CSV),
 # figures through gnuplot (run as an external program when it is on PATH), atomic writes.
 add_library(snarc_report STATIC
   format.cpp
   json_writer.cpp
   indices_json.cpp
+  montecarlo_report.cpp
   markdown_table.cpp
   series_csv.cpp
   atomic_write.cpp

@@ -66,7 +66,8 @@ std::string main_table(const sim::Scenario& s, const std::vector<sim::RunResult>
   out += index_row("TV(u)/s (" + u + "/s)", runs, [](R r, std::size_t j) { return detail::readable(r.joints[j].tv_per_s); });
   out += run_row("task rms (mm)", runs, [](R r) { return r.has_task ? detail::readable(r.task_rms_mm) : std::string("–"); });
   out += run_row("task max (mm)", runs, [](R r) { return r.has_task ? detail::readable(r.task_max_mm) : std::string("–"); });
-  out += run_row("certified", runs, [](R r) { return std::string(r.certified ? "yes" : "no"); });
+  // Only the paper's controller has a certificate; baselines show a dash.
+  out += run_row("certified", runs, [](R r) { return std::string(r.type != "snarc" ? "–" : r.certified ? "yes" : "no"); });
   return out;
 }
 
@@ -87,7 +88,7 @@ std::string summary_table(const sim::Scenario& s, const std::vector<sim::RunResu
   out += row({"---", "---", "---", "---:", "---:", "---:", "---:", "---:", "---:", "---:", "---"});
   for (const sim::RunResult& r : runs) {
     const auto task = [&](double v) { return r.has_task ? detail::readable(v) : std::string("–"); };
-    out += row({cell_text(r.controller), cell_text(r.type), r.certified ? "yes" : "no", bounds(r),
+    out += row({cell_text(r.controller), cell_text(r.type), r.type != "snarc" ? "–" : r.certified ? "yes" : "no", bounds(r),
                 std::to_string(r.clamp_count), std::to_string(r.rejected_samples), task(r.task_rms_mm),
                 task(r.task_max_mm), task(r.task_final_max_mm), detail::readable(r.t_end),
                 r.completed ? "yes" : "no: " + cell_text(r.error)});

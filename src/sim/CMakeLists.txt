@@ -1,8 +1,9 @@
 # The closed-loop simulator (snarc::sim): plants, sensors, actuators, controllers, indices.
-add_library(snarc_sim STATIC simulator.cpp)
+add_library(snarc_sim STATIC simulator.cpp montecarlo.cpp)
+find_package(Threads REQUIRED)
 add_library(snarc::sim ALIAS snarc_sim)
 target_include_directories(snarc_sim PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
-target_link_libraries(snarc_sim PUBLIC snarc::core snarc::plant)
+target_link_libraries(snarc_sim PUBLIC snarc::core snarc::plant Threads::Threads)
 if(TARGET snarc::mujoco)
   target_link_libraries(snarc_sim PUBLIC snarc::mujoco)
   target_compile_definitions(snarc_sim PRIVATE SNARC_HAS_MUJOCO=1)

@@ -227,9 +227,20 @@ RunResult run_n(const Scenario& s, std::size_t index, const RunOptions& opt) {
       task_max = std::fmax(task_max, d);
       if (t >= s.duration - s.final_window) task_final = std::fmax(task_final, d);
     }
+    // Track the adaptive estimates of the paper's controller (every sample, recorded or not).
+    ctl->internals(in);
+    if (cs.type == ControllerType::Snarc) {
+      if (res.w_norm_max.empty()) res.w_norm_max.assign(N, 0.0);
+      for (std::size_t i = 0; i < N; ++i) {
+        res.w_norm_max[i] = std::fmax(res.w_norm_max[i], in.w_norm[i]);
+        if (!std::isfinite(in.w_norm[i]) || !std::isfinite(in.q_hat[i]) || !std::isfinite(in.q_hat_dot[i]))
+          res.estimates_finite = false;
+      }
+      res.alpha_max = std::fmax(res.alpha_max, in.alpha);
+      if (!std::isfinite(in.alpha)) res.estimates_finite = false;
+    }
     // Record.
     if (opt.record_series) {
-      ctl->internals(in);
       sr.t.push_back(t);
       for (std::size_t i = 0; i < N; ++i) {
         sr.q.push_back(plant->q()[i]);

@@ -14,3 +14,9 @@ target_link_libraries(test_core_embedded_flags PRIVATE snarc::core)
 target_compile_options(test_core_embedded_flags PRIVATE -fno-exceptions -fno-rtti -Wall -Wextra
   -Wconversion -Wshadow -Wdouble-promotion -Werror)
 add_test(NAME core.embedded_flags COMMAND test_core_embedded_flags)
+add_subdirectory(fast)
+
+# find_package(snarc) + snarc::core from an installed tree, as a user's project does it.
+add_test(NAME core.find_package
+         COMMAND ${CMAKE_COMMAND} -DBIN=${PROJECT_BINARY_DIR} -DSRC=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/find_package_check -P ${CMAKE_CURRENT_SOURCE_DIR}/install_check.cmake)

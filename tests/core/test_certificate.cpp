@@ -37,8 +37,13 @@ TEST(Certificate, BoundIsTheSumOfItsParts) {
   EXPECT_EQ(p.validate(), Status::Ok);
 }
 
-TEST(Certificate, OutputNeverExceedsTheBoundForRandomInputs) {
+class CertificateSets : public ::testing::TestWithParam<snarc::core::WeightSetKind> {};
+
+TEST_P(CertificateSets, OutputNeverExceedsTheBoundForRandomInputs) {
   auto p = snarc::test::certified_params();
+  p.weight_set.kind = GetParam();
+  p.weight_set.bound = {3.0, 3.0};
+  if (GetParam() == snarc::core::WeightSetKind::Box) p.weight_set.bound = {0.75, 0.75};  // 0.75 * 16 = 12
   p.output_limit = {100, 100};  // so that the safety clamp cannot hide a violation
   p.safety.jump_limit = 1e9;    // accept every finite sample
   p.safety.input_limit = 1e9;
@@ -65,6 +70,11 @@ TEST(Certificate, OutputNeverExceedsTheBoundForRandomInputs) {
   EXPECT_EQ(c.state().clamp_count, 0u);
   EXPECT_GT(worst, 0.5);  // sanity: the inputs did drive the output well into its range
 }
+
+INSTANTIATE_TEST_SUITE_P(AllSets, CertificateSets,
+                         ::testing::Values(snarc::core::WeightSetKind::RowBall, snarc::core::WeightSetKind::Box,
+                                           snarc::core::WeightSetKind::Frobenius),
+                         [](const auto& pinfo) { return std::to_string(static_cast<int>(pinfo.param)); });
 
 TEST(Certificate, ValidateRefusesAnUncertifiedConfigurationUnlessAllowed) {
   auto p = snarc::test::certified_params();

@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "snarc/plant/arm2.hpp"
+#include "snarc/plant/kinematics2.hpp"
 #include "snarc/plant/rng.hpp"
 
 using namespace snarc::plant;
@@ -25,6 +26,25 @@ TEST(Arm2, InertiaSymmetricPositiveDefinite) {
     EXPECT_EQ(M[0][1], M[1][0]);
     EXPECT_GT(M[0][0], 0.0);
     EXPECT_GT(M[0][0] * M[1][1] - M[0][1] * M[1][0], 0.0);
+  }
+}
+
+// The combined dynamics() agrees with M, C qd and G computed apart.
+TEST(Arm2, CombinedDynamicsMatchesTheParts) {
+  Rng rng(12);
+  const Vertical2 arm;
+  for (int k = 0; k < 1000; ++k) {
+    const Vec<2> q = random_vec(rng, 2 * std::numbers::pi), qd = random_vec(rng, 5.0);
+    Mat<2> m{};
+    Vec<2> cqd{}, g{};
+    arm.dynamics(q, qd, m, cqd, g);
+    const Mat<2> m_ref = arm.M(q);
+    const Vec<2> cqd_ref = mul2(arm.C(q, qd), qd), g_ref = arm.G(q);
+    for (int i = 0; i < 2; ++i) {
+      EXPECT_NEAR(cqd[i], cqd_ref[i], 1e-12 * (1 + std::fabs(cqd_ref[i])));
+      EXPECT_EQ(g[i], g_ref[i]);
+      for (int j = 0; j < 2; ++j) EXPECT_NEAR(m[i][j], m_ref[i][j], 1e-15);
+    }
   }
 }
 

@@ -22,9 +22,9 @@ inline sim::ControllerSpec eq29_controller() {
   s.Gamma_W = {200, 200};
   s.gamma_alpha = 0.1;
   s.network.count = 32;
-  s.network.width = 0.7;
+  s.network.width = 0.5;
   s.weight_set = core::WeightSetKind::Box;
-  s.w_bar = {5.2, 5.2};
+  s.w_bar = {8.4, 8.4};
   s.alpha_bar = 1.5;
   return c;
 }

@@ -47,6 +47,7 @@ struct ControllerState {
   bool has_t_last = false;
   Vec<Scalar, N> u_last{};          ///< last command output
   Vec<Scalar, L> sigma{};           ///< workspace: sigma(x_d)
+  Vec<Scalar, L> inv_w2{};          ///< 1 / lambda_k^2, from the parameters at reset
   std::uint32_t bad_in_row = 0;     ///< consecutive rejected samples
   std::uint64_t steps = 0;          ///< accepted samples
   std::uint64_t rejected = 0;       ///< rejected samples
@@ -61,6 +62,7 @@ void controller_reset(const ControllerParams<Scalar, N, L>& p, ControllerState<S
                       const Vec<Scalar, N>& q0) {
   st = ControllerState<Scalar, N, L>{};
   observer_reset(st.observer, q0);
+  p.network.inverse_widths_squared(st.inv_w2);
   st.alpha = p.alpha0;
   st.initialised = true;
 }
@@ -143,7 +145,7 @@ template <class Scalar, std::size_t N, std::size_t L>
 
   // Network term -W_hat sigma(x_d) of (10), (3); sigma scaled down if ever above the
   // certified sups of its 2-norm and 1-norm, so the certificate holds for any input.
-  p.network.evaluate(RbfNetwork<Scalar, N, L>::input(q_d, qd_d, qdd_d), st.sigma);
+  p.network.evaluate(RbfNetwork<Scalar, N, L>::input(q_d, qd_d, qdd_d), st.inv_w2, st.sigma);
   Scalar sn = math::sqrt(dot(st.sigma, st.sigma));
   Scalar s1{0};
   for (std::size_t k = 0; k < cols; ++k) s1 += st.sigma[k];

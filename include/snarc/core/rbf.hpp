@@ -62,19 +62,28 @@ struct RbfNetwork {
 
   /// (3): sigma(x) in (0, 1]^count; entries from `count` to L-1 are set to 0.
   void evaluate(const Vec<Scalar, kInputs>& x, Vec<Scalar, L>& sigma) const {
+    Vec<Scalar, L> inv_w2{};
+    inverse_widths_squared(inv_w2);
+    evaluate(x, inv_w2, sigma);
+  }
+
+  /// Same, with 1 / lambda_k^2 precomputed by inverse_widths_squared() (no division per neuron).
+  void evaluate(const Vec<Scalar, kInputs>& x, const Vec<Scalar, L>& inv_w2, Vec<Scalar, L>& sigma) const {
     const Vec<Scalar, kInputs> xs = scale(x);
-    for (std::size_t k = 0; k < L; ++k) {
-      if (k >= count) {
-        sigma[k] = Scalar(0);
-        continue;
-      }
+    for (std::size_t k = 0; k < count; ++k) {
       Scalar d2{0};
       for (std::size_t j = 0; j < kInputs; ++j) {
         const Scalar d = xs[j] - centre[k][j];
         d2 += d * d;
       }
-      sigma[k] = math::exp(-d2 / (width[k] * width[k]));
+      sigma[k] = math::exp(-d2 * inv_w2[k]);
     }
+    for (std::size_t k = count; k < L; ++k) sigma[k] = Scalar(0);
+  }
+
+  /// inv_w2[k] = 1 / lambda_k^2 for the active centres.
+  void inverse_widths_squared(Vec<Scalar, L>& inv_w2) const {
+    for (std::size_t k = 0; k < L; ++k) inv_w2[k] = k < count ? Scalar(1) / (width[k] * width[k]) : Scalar(0);
   }
 
   /// Same width lambda for every active centre.
@@ -126,7 +135,7 @@ struct RbfNetwork {
   /// sum_k sigma_k(x_d(t)) stays nearly constant along the path. The curve is walked in
   /// `samples` straight pieces (two passes, no storage).
   template <class Fn>
-  [[nodiscard]] Status place_by_arc_length(Fn&& xd, Scalar t0, Scalar period, std::size_t n, std::size_t samples = 20000) {
+  [[nodiscard]] Status place_by_arc_length(Fn&& xd, Scalar t0, Scalar period, std::size_t n, std::size_t samples = 4000) {
     if (n == 0 || n > L || !(period > Scalar(0)) || samples < n) return Status::InvalidNetwork;
     const Scalar dt = period / static_cast<Scalar>(samples);
     auto piece = [&](std::size_t k, Vec<Scalar, kInputs>& a, Vec<Scalar, kInputs>& b) {

@@ -46,6 +46,9 @@ class Arm2 {
   Mat<2> C(const Vec<2>& q, const Vec<2>& qd) const;
   /// Gravity torque G(q) = dV/dq, N m (zero for Scara2).
   Vec<2> G(const Vec<2>& q) const;
+  /// M(q), C(q, qd) qd and G(q) at once, with one cos/sin of q2 (the integrator's inner loop);
+  /// equal to M(q), mul2(C(q, qd), qd) and G(q).
+  void dynamics(const Vec<2>& q, const Vec<2>& qd, Mat<2>& m, Vec<2>& cqd, Vec<2>& g) const;
   /// Potential energy V(q), J (zero for Scara2, V = 0 at y = 0 for Vertical2).
   double potential(const Vec<2>& q) const;
   /// Kinetic energy of the links, J: 0.5 qd' M(q) qd.

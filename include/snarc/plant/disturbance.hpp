@@ -42,6 +42,8 @@ class Disturbance {
 
   /// tau_d(t), N m, at time t (s).
   double operator()(double t) const;
+  /// False when every term is off (the value is 0 at every t).
+  bool active() const { return p_.sin_amp != 0.0 || p_.step_value != 0.0 || terms_ > 0; }
 
  private:
   DisturbanceParams p_{};

@@ -46,6 +46,9 @@ struct RunResult {
   std::vector<double> certified_bound;            ///< snarc: per joint (inf when unbounded)
   std::uint64_t clamp_count = 0;     ///< outputs clamped by the safety net
   std::uint64_t rejected_samples = 0;
+  std::vector<double> w_norm_max;    ///< snarc: max over the run of ||W_hat_i|| per joint
+  double alpha_max = 0;              ///< snarc: max over the run of alpha_hat
+  bool estimates_finite = true;      ///< snarc: q_hat, qhat_dot, ||W_hat||, alpha_hat finite throughout
   bool completed = true;             ///< false: stopped early (see error)
   std::string error;                 ///< why it stopped (divergence: when and which joint)
   double t_end = 0;                  ///< s, last simulated time

@@ -113,6 +113,18 @@ struct ControllerSpec {
   ComputedTorqueSpec ct{};
 };
 
+/// Parameter uncertainty for Monte Carlo studies: each run draws every listed quantity
+/// uniformly within +-rel of its nominal value (a fraction), per joint and independently.
+struct UncertaintySpec {
+  double mass = 0.0;          ///< link masses and inertias (analytic arms)
+  double friction = 0.0;      ///< Coulomb and static friction levels
+  double damping = 0.0;       ///< viscous damping
+  double motor = 0.0;         ///< Kt, Kb, R of each motor
+  double initial_q = 0.0;     ///< rad, absolute: added to q0 uniformly in +-initial_q
+  double disturbance = 0.0;   ///< scales every disturbance amplitude by 1 +- this
+  bool reseed_disturbance = true;  ///< draw a new random-disturbance and sensor-noise seed per run
+};
+
 struct Scenario {
   std::string name = "unnamed";
   std::string source;                ///< file it came from ("" for built-in)
@@ -128,6 +140,7 @@ struct Scenario {
   std::uint64_t seed = 1;            ///< seeds sensors and disturbances (combined per joint)
   double divergence_velocity = 100.0;  ///< |qd| above this (rad/s) stops the run as diverged
   std::vector<ControllerSpec> controllers;
+  UncertaintySpec uncertainty{};     ///< used by Monte Carlo runs only
 
   std::size_t joints() const { return plant.joints.size(); }
 };

@@ -123,7 +123,8 @@ std::string build_snarc_params(const SnarcSpec& spec, const ReferenceFn<N>& ref,
   switch (spec.sigma_sup) {
     case SigmaSupMode::Trajectory:
     {
-      const auto sup = core::sigma_sups(p.network, xd, t0, t0 + T, std::min(1e-3, T / 1000.0));
+      // Sampled finely (20000 points a period): the Lipschitz margin shrinks with the step.
+      const auto sup = core::sigma_sups(p.network, xd, t0, t0 + T, T / 20000.0);
       p.sigma_sup = sup.two;
       p.sigma_sup1 = sup.one;
       // Before the periodic part (a smooth-start ramp) x_d differs: take the global bound then.

@@ -1,0 +1,21 @@
+# The snarc command-line tool: run / compare / montecarlo / show scenarios.
+find_package(CLI11 REQUIRED)
+
+# Embed scenarios/paper_scara.yaml (re-configured when it changes).
+set(_paper_yaml ${PROJECT_SOURCE_DIR}/scenarios/paper_scara.yaml)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${_paper_yaml})
+file(READ ${_paper_yaml} SNARC_PAPER_SCARA_YAML)
+configure_file(builtin_scenarios.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/builtin_scenarios.cpp @ONLY)
+
+add_executable(snarc
+  main.cpp
+  scenario_source.cpp
+  cmd_show.cpp
+  cmd_run.cpp
+  cmd_montecarlo.cpp
+  output_dir.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/builtin_scenarios.cpp)
+target_include_directories(snarc PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(snarc PRIVATE snarc::io snarc::sim snarc::report CLI11::CLI11)
+set_target_properties(snarc PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+snarc_set_warnings(snarc)

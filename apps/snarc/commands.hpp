@@ -1,0 +1,43 @@
+// The subcommands of the snarc tool and their shared options and exit codes.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "snarc/sim/scenario.hpp"
+
+namespace snarc::app {
+
+/// Process exit codes.
+enum Exit : int {
+  kOk = 0,
+  kOther = 1,     ///< I/O and other errors
+  kBadInput = 2,  ///< bad scenario or command line
+  kDiverged = 3,  ///< a run diverged (its results up to then are kept)
+};
+
+struct Options {
+  std::string scenario;               ///< file; "" = the built-in paper scenario
+  std::string out_dir;                ///< -o DIR; "" = no files
+  std::vector<std::string> sets;      ///< --set key.path=value
+  std::string controller;             ///< run --controller NAME
+  bool list = false;                  ///< compare --list
+  long long runs = 0;                 ///< montecarlo --runs (>= 1, checked by the parser)
+  std::uint64_t seed = 1;             ///< montecarlo --seed
+  int threads = 0;                    ///< montecarlo --threads; 0 = all cores
+};
+
+/// Loads the scenario named by o (file, "builtin:<name>" or "" for the built-in one).
+/// Throws io::ScenarioError.
+sim::Scenario load(const Options& o);
+
+int cmd_run(const Options& o);      ///< snarc run
+int cmd_compare(const Options& o);  ///< snarc compare
+int cmd_show(const Options& o);     ///< snarc show
+int cmd_montecarlo(const Options& o);  ///< snarc montecarlo
+
+/// Simulates s, prints the table, writes -o output; the exit code.
+int simulate_and_report(const sim::Scenario& s, const std::string& out_dir);
+
+}  // namespace snarc::app

@@ -1,0 +1,411 @@
+// Fast variant of snarc::core::Controller<float, N, L> for an MCU without FPU (Cortex-M3):
+// the same control law (10)-(13), observer (15)-(16), adaptation (11)-(12), projection,
+// sigma cap, safety checks and output clamp, with the same interface shape (configure(params),
+// reset(q0), step(...), terms()). What differs, and by how much (tests/core/fast/):
+//   - the RBF layer, W_hat and its updates are fixed point (FixedRbf; W_hat in Q(kWq) of the
+//     weight-set bound per row), neurons with sigma < 2^-31 are not evaluated (exact test on
+//     the integer distance, so this holds for any input);
+//   - tanh in the saturations and the robust term is tanh_fast (|error| <= 1.2e-7), gamma_d's
+//     exp is exp_neg_fast, sqrt is sqrt_fast (1 ulp); divisions by constants are
+//     multiplications by reciprocals; float sums are regrouped (float rounding differs);
+//   - the rest (observer, errors, feedback, alpha_hat) is float, as in the exact controller;
+//   - a W_hat update larger than twice the bound in one step (|Ts Gamma_i r_i| > 2 wbar_i) is
+//     clipped to it (counted in gain_clip_count()); the row-ball projection rounds inwards by
+//     <= 2^-20 relative (the exact controller by 4 eps); the sigma cap engages <= 2^-20 early.
+// The certificate is the exact controller's: |u_i| <= certificate().bound[i] for any input.
+// No heap, no exceptions, no I/O; bounded work per step.
+#pragma once
+
+#include <array>
+#include <bit>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+
+#include "snarc/core/certificate.hpp"
+#include "snarc/core/controller.hpp"
+#include "snarc/core/controller_params.hpp"
+#include "snarc/core/fast/fixed.hpp"
+#include "snarc/core/fast/fixed_rbf.hpp"
+#include "snarc/core/status.hpp"
+#include "snarc/core/types.hpp"
+
+namespace snarc::core::fast {
+
+/// One joint's saturation with precomputed reciprocals, evaluated with tanh_fast.
+struct FastSaturation {
+  SaturationKind kind = SaturationKind::LinearTanh;
+  float M = 1.0f, L = 0.5f, w = 0.5f, inv_w = 2.0f, inv_M = 1.0f;
+  std::uint32_t l_bits = 0;  ///< bits of L: |x| <= L is an integer compare
+
+  static FastSaturation from(const Saturation<float>& s) {
+    FastSaturation f;
+    f.kind = s.kind;
+    f.M = s.M;
+    f.L = s.L;
+    f.w = s.M - s.L;
+    f.inv_w = f.w > 0.0f ? 1.0f / f.w : 0.0f;
+    f.inv_M = s.M > 0.0f ? 1.0f / s.M : 0.0f;
+    f.l_bits = fx::bits(s.L);
+    return f;
+  }
+  /// s(x) of (29) / tanh type / identity; |s(x)| <= M.
+  float value(float x) const {
+    switch (kind) {
+      case SaturationKind::Identity: return x;
+      case SaturationKind::Tanh: return M * tanh_fast(x * inv_M);
+      case SaturationKind::LinearTanh:
+        if ((fx::bits(x) & 0x7FFFFFFFu) <= l_bits) return x;
+        return x > 0.0f ? L + w * tanh_fast((x - L) * inv_w) : -L + w * tanh_fast((x + L) * inv_w);
+    }
+    return x;
+  }
+};
+
+template <std::size_t N, std::size_t L>
+class Controller {
+ public:
+  using Scalar = float;
+  using Params = ControllerParams<float, N, L>;
+  /// Fractional bits of W_hat relative to the weight-set bound: sums of N L products of W_hat
+  /// (<= 3 2^kWq before projection) and sigma (<= 2^30) and the squared row norms fit 64 bits.
+  static constexpr int kWq = 31 - static_cast<int>(std::bit_width(N * L - 1));
+  static_assert(kWq >= 16, "network too large for the fixed-point W_hat");
+  static_assert(N * L >= 16, "the fixed-point update needs kWq <= 27");
+
+  /// Validate (as the exact controller) and take the parameters; on failure keep the old ones.
+  [[nodiscard]] Status configure(const Params& p, std::size_t* joint = nullptr) {
+    if (Status s = p.validate(joint); !ok(s)) return s;
+    FixedRbf<N, L> rbf{};
+    if (Status s = rbf.configure(p.network); !ok(s)) return s;
+    rbf_ = rbf;
+    for (std::size_t i = 0; i < N; ++i) {
+      esat_[i] = FastSaturation::from(p.error_sat[i]);
+      csat_[i] = FastSaturation::from(p.control_sat[i]);
+      lambda_[i] = p.Lambda[i];
+      kd_lambda_[i] = p.kd * p.Lambda[i];
+      out_lim_[i] = p.output_limit[i];
+      out_lim_bits_[i] = fx::bits(p.output_limit[i]);
+      ws_scale_[i] = p.weight_set.kind == WeightSetKind::Frobenius ? p.weight_set.bound[0] : p.weight_set.bound[i];
+      gw_to_fix_[i] = static_cast<float>(static_cast<double>(p.Gamma_W[i]) * std::ldexp(1.0, kWq) /
+                                         static_cast<double>(ws_scale_[i]));
+    }
+    K1_ = p.K1;
+    k1_diag_ = true;
+    for (std::size_t i = 0; i < N; ++i)
+      for (std::size_t j = 0; j < N; ++j)
+        if (i != j && p.K1[i][j] != 0.0f) k1_diag_ = false;
+    kd_ = p.kd;
+    gamma_alpha_ = p.gamma_alpha;
+    nu_ = p.nu;
+    gamma_d_ = p.gamma_d;
+    inv_gamma0_ = 1.0f / p.gamma_d.gamma0;
+    alpha_bar_ = p.alpha_bar;
+    alpha0_ = p.alpha0;
+    ws_kind_ = p.weight_set.kind;
+    input_lim_bits_ = fx::bits(p.safety.input_limit);
+    jump_bits_ = fx::bits(p.safety.jump_limit);
+    max_ts_bits_ = fx::bits(p.safety.max_sample_period);
+    hold_limit_ = p.safety.hold_limit;
+    // Sigma caps in Q30 with margins for the floor in s2 and the rounding of the scale.
+    cap2_ = p.effective_sigma_sup();
+    cap1_ = p.effective_sigma_sup1();
+    const double c2 = static_cast<double>(cap2_), c1 = static_cast<double>(cap1_);
+    cap2_q_ = static_cast<std::uint64_t>(std::floor(c2 * c2 * 0x1p30 * (1.0 - 0x1p-21))) - rbf_.count();
+    cap1_q_ = static_cast<std::uint64_t>(std::floor(c1 * 0x1p30 * (1.0 - 0x1p-21)));
+    cert_ = p.certificate();
+    configured_ = true;
+    return Status::Ok;
+  }
+
+  /// Start at the measured position q0 (rad): qhat = q0, integral 0, W_hat 0, alpha0.
+  void reset(const Vec<float, N>& q0) {
+    q_hat_ = q0;
+    integral_ = filled<float, N>(0.0f);
+    for (auto& row : W_) row.fill(0);
+    norm2_.fill(0);
+    alpha_ = alpha0_;
+    t_last_ = 0.0f;
+    has_t_last_ = false;
+    u_last_ = filled<float, N>(0.0f);
+    bad_in_row_ = 0;
+    steps_ = rejected_ = clamp_count_ = sigma_cap_count_ = gain_clip_count_ = 0;
+    n_active_ = 0;
+    tm_ = StepTerms<float, N>{};
+    initialised_ = configured_;
+  }
+
+  /// One sample; same contract as snarc::core::controller_step.
+  [[nodiscard]] Status step(float t, float ts, const Vec<float, N>& q, const Vec<float, N>& q_d,
+                            const Vec<float, N>& qd_d, const Vec<float, N>& qdd_d, Vec<float, N>& u) {
+    // Reject untrustworthy samples: hold, then stop.
+    Vec<float, N> z{};
+    if (Status s = check(t, ts, q, q_d, qd_d, qdd_d, z); !ok(s)) {
+      if (s == Status::NotReset) {
+        u = filled<float, N>(0.0f);
+        return s;
+      }
+      ++rejected_;
+      if (bad_in_row_ < hold_limit_) {
+        ++bad_in_row_;
+        u = u_last_;
+        return s;
+      }
+      u_last_ = filled<float, N>(0.0f);
+      u = u_last_;
+      return Status::HoldLimitReached;
+    }
+    bad_in_row_ = 0;
+
+    // Observer (15)-(16), tracking error, r_hat (13) and v = qd_o - qd_r.
+    Vec<float, N> s_z{}, qhd{}, v{};
+    for (std::size_t i = 0; i < N; ++i) {
+      s_z[i] = esat_[i].value(z[i]);
+      // dq = qhat_dot - qd_d = kd Lambda int s(z) + Lambda s(z) + kd z, by (15)-(16).
+      const float ls_z = lambda_[i] * s_z[i];
+      const float dq = kd_lambda_[i] * integral_[i] + ls_z + kd_ * z[i];
+      qhd[i] = qd_d[i] + dq;
+      tm_.e[i] = q[i] - q_d[i];
+      const float a = dq + lambda_[i] * esat_[i].value(tm_.e[i]);
+      tm_.r_hat[i] = a + ls_z;
+      v[i] = a - ls_z;
+      tm_.z[i] = z[i];
+      tm_.q_hat[i] = q_hat_[i];
+      tm_.q_hat_dot[i] = qhd[i];
+    }
+
+    // Feedback term -s(K1 (qd_o - qd_r)) of (10).
+    for (std::size_t i = 0; i < N; ++i) {
+      float k1v = 0.0f;
+      if (k1_diag_) {
+        k1v = K1_[i][i] * v[i];
+      } else {
+        for (std::size_t j = 0; j < N; ++j) k1v += K1_[i][j] * v[j];
+      }
+      tm_.u_feedback[i] = -csat_[i].value(k1v);
+    }
+
+    // Network term -W_hat sigma(x_d): fixed-point sigma of the non-negligible neurons, capped.
+    // ||sigma||^2 <= sum sigma, so the 2-norm is summed only when the 1-norm exceeds its cap.
+    std::uint64_t s1 = 0;
+    n_active_ = rbf_.evaluate(q_d, qd_d, qdd_d, active_.data(), sigma_.data(), s1);
+    if (s1 > cap1_q_ || s1 > cap2_q_) {
+      std::uint64_t s2 = FixedRbf<N, L>::sum2(active_.data(), sigma_.data(), n_active_);
+      if (s2 > cap2_q_ || s1 > cap1_q_) cap_sigma(s1, s2);
+    }
+    // One pass per row: y = W_i sigma with the old W_i, then the Euler step (11) of W_i with
+    // G = Ts Gamma_i r_i in Q(kWq + 2) of the bound (clipped at twice the bound), exact ||W_i||^2.
+    for (std::size_t i = 0; i < N; ++i) {
+      const std::int32_t glim = std::int32_t{1} << (kWq + 3);  // |Ts Gamma_i r_i| <= 2 wbar_i
+      const std::int32_t G = fx::to_fixed(ts * tm_.r_hat[i] * gw_to_fix_[i], 2, glim);  // Q(kWq + 2)
+      if (G == glim || G == -glim) ++gain_clip_count_;
+      tm_.u_network[i] = -(fx::to_float_signed(network_and_update(i, G), kWq + 30) * ws_scale_[i]);
+    }
+
+    // Robust term -alpha_hat tanh(nu alpha_hat r_hat / gamma_d(t)) of (10).
+    float inv_gamma = inv_gamma0_;
+    if (gamma_d_.tau > 0.0f) {
+      const float tt = t > 0.0f ? t : 0.0f;
+      tm_.gamma_d = gamma_d_.gamma_inf + (gamma_d_.gamma0 - gamma_d_.gamma_inf) * exp_neg_fast(tt / gamma_d_.tau);
+      inv_gamma = 1.0f / tm_.gamma_d;
+    } else {
+      tm_.gamma_d = gamma_d_.gamma0;
+    }
+    const float k_rob = nu_ * alpha_ * inv_gamma;
+    for (std::size_t i = 0; i < N; ++i) tm_.u_robust[i] = -alpha_ * tanh_fast(k_rob * tm_.r_hat[i]);
+
+    // Sum (10), then the safety clamp to the actuator limit.
+    for (std::size_t i = 0; i < N; ++i) {
+      float ui = tm_.u_feedback[i] + tm_.u_network[i] + tm_.u_robust[i];
+      tm_.u_unclamped[i] = ui;
+      if ((fx::bits(ui) & 0x7FFFFFFFu) > out_lim_bits_[i]) {
+        const float lim = out_lim_[i];
+        ui = (fx::bits(ui) & 0x7FFFFFFFu) > 0x7F800000u ? 0.0f : (ui > 0.0f ? lim : -lim);
+        ++clamp_count_;
+      }
+      u[i] = ui;
+    }
+    u_last_ = u;
+
+    // Adaptation (11)-(12): fixed-point Euler update of the active columns, exact row norms,
+    // projection; alpha_hat in float.
+    // (W_hat was stepped with the network term above.)
+    float r_norm2 = tm_.r_hat[0] * tm_.r_hat[0];
+    for (std::size_t i = 1; i < N; ++i) r_norm2 += tm_.r_hat[i] * tm_.r_hat[i];
+    project();
+    const float an = alpha_ + ts * gamma_alpha_ * sqrt_fast(r_norm2);
+    const std::uint32_t ab = fx::bits(an);  // projection onto [0, alpha_bar] on the bits
+    alpha_ = (ab >> 31) != 0u || ab > 0x7F800000u ? 0.0f : (ab > fx::bits(alpha_bar_) ? alpha_bar_ : an);
+    tm_.alpha_hat = alpha_;
+
+    // Observer states to the next sample.
+    for (std::size_t i = 0; i < N; ++i) {
+      q_hat_[i] += ts * qhd[i];
+      integral_[i] += ts * s_z[i];
+    }
+    t_last_ = t;
+    has_t_last_ = true;
+    ++steps_;
+    return Status::Ok;
+  }
+
+  /// Signals of the last step; w_row_norm and sigma_norm are computed here, not in step().
+  StepTerms<float, N> terms() const {
+    StepTerms<float, N> t = tm_;
+    for (std::size_t i = 0; i < N; ++i)
+      t.w_row_norm[i] = std::sqrt(fx::to_float(norm2_[i], 2 * kWq)) * ws_scale_[i];
+    t.sigma_norm = std::sqrt(fx::to_float(FixedRbf<N, L>::sum2(active_.data(), sigma_.data(), n_active_), 30));
+    return t;
+  }
+
+  Certificate<float, N> certificate() const { return cert_; }
+  /// W_hat(i, k) in output units per unit sigma.
+  float weight(std::size_t i, std::size_t k) const {
+    return fx::to_float_signed(W_[i][k], kWq) * ws_scale_[i];
+  }
+  float alpha_hat() const { return alpha_; }
+  std::uint64_t steps() const { return steps_; }
+  std::uint64_t rejected() const { return rejected_; }
+  std::uint64_t clamp_count() const { return clamp_count_; }
+  std::uint64_t sigma_cap_count() const { return sigma_cap_count_; }
+  std::uint64_t gain_clip_count() const { return gain_clip_count_; }
+  /// Neurons evaluated in the last step (the others had sigma < 2^-31).
+  std::size_t active_count() const { return n_active_; }
+  const FixedRbf<N, L>& rbf() const { return rbf_; }
+
+ private:
+  // The exact controller's check_sample, on float bit patterns where that is equivalent.
+  Status check(float t, float ts, const Vec<float, N>& q, const Vec<float, N>& q_d, const Vec<float, N>& qd_d,
+               const Vec<float, N>& qdd_d, Vec<float, N>& z) const {
+    if (!initialised_) return Status::NotReset;
+    const std::uint32_t tb = fx::bits(ts);
+    if (!(static_cast<std::int32_t>(tb) > 0 && tb <= max_ts_bits_)) return Status::InvalidSamplePeriod;
+    if ((fx::bits(t) & 0x7FFFFFFFu) >= 0x7F800000u) return Status::NonFiniteInput;
+    for (std::size_t i = 0; i < N; ++i) {
+      const float x4[4] = {q[i], q_d[i], qd_d[i], qdd_d[i]};
+      for (float x : x4) {
+        const std::uint32_t a = fx::bits(x) & 0x7FFFFFFFu;
+        if (a > input_lim_bits_) return a >= 0x7F800000u ? Status::NonFiniteInput : Status::InputOutOfRange;
+      }
+    }
+    if (has_t_last_ && ordered(t) < ordered(t_last_)) return Status::TimeWentBackwards;
+    for (std::size_t i = 0; i < N; ++i) {
+      z[i] = q[i] - q_hat_[i];
+      if ((fx::bits(z[i]) & 0x7FFFFFFFu) > jump_bits_) return Status::MeasurementJump;
+    }
+    return Status::Ok;
+  }
+
+  // Signed integer with the order of the (finite) float x; -0 and +0 map to 0.
+  static std::int32_t ordered(float x) {
+    const auto b = static_cast<std::int32_t>(fx::bits(x));
+    return b < 0 ? -(b & 0x7FFFFFFF) : b;
+  }
+
+  // Scales sigma down to the certified sups (2-norm and 1-norm), rounding down.
+  void cap_sigma(std::uint64_t& s1, std::uint64_t& s2) {
+    const float sn = std::sqrt(fx::to_float(s2, 30)), sa = fx::to_float(s1, 30);
+    float c = 1.0f;
+    if (s2 > cap2_q_) c = cap2_ / sn;
+    if (s1 > cap1_q_ && cap1_ / sa < c) c = cap1_ / sa;
+    const auto cq = static_cast<std::uint32_t>(fx::to_fixed(c * (1.0f - 0x1p-20f), 30, 1 << 30));
+    s1 = s2 = 0;
+    for (std::size_t a = 0; a < n_active_; ++a) {
+      std::uint32_t& s = sigma_[active_[a]];
+      s = static_cast<std::uint32_t>((static_cast<std::uint64_t>(s) * cq) >> 30);
+      s1 += s;
+      s2 += (static_cast<std::uint64_t>(s) * s) >> 30;
+    }
+    ++sigma_cap_count_;
+  }
+
+  // Returns W_i sigma (Q(kWq + 30)) with the old W_i; then W_i += G sigma on the active
+  // columns, keeping ||W_i||^2 exact in norm2_; Box clamps the entries.
+  std::int64_t network_and_update(std::size_t i, std::int32_t G) {
+    const std::int32_t box = std::int32_t{1} << kWq;
+    std::uint64_t n2 = norm2_[i];
+    std::int64_t y = 0;
+    for (std::size_t a = 0; a < n_active_; ++a) {
+      const std::size_t k = active_[a];
+      const std::int32_t w = W_[i][k];
+      const auto sk = static_cast<std::int32_t>(sigma_[k]);  // <= 2^30: signed 32x32 products
+      y += static_cast<std::int64_t>(w) * sk;
+      std::int32_t wn = w + static_cast<std::int32_t>((static_cast<std::int64_t>(G) * sk + (std::int64_t{1} << 31)) >> 32);
+      if (ws_kind_ == WeightSetKind::Box) wn = wn > box ? box : (wn < -box ? -box : wn);
+      n2 += static_cast<std::uint64_t>(static_cast<std::int64_t>(wn - w) * (static_cast<std::int64_t>(wn) + w));
+      W_[i][k] = wn;
+    }
+    norm2_[i] = n2;
+    return y;
+  }
+
+  // Projection onto the row balls or the Frobenius ball (Box is done in update_row).
+  void project() {
+    const std::uint64_t r2 = std::uint64_t{1} << (2 * kWq);
+    if (ws_kind_ == WeightSetKind::RowBall) {
+      for (std::size_t i = 0; i < N; ++i)
+        if (norm2_[i] > r2) shrink(i, i + 1, norm2_[i]);
+    } else if (ws_kind_ == WeightSetKind::Frobenius) {
+      std::uint64_t f = 0;
+      for (std::size_t i = 0; i < N; ++i) f += norm2_[i];
+      if (f > r2) shrink(0, N, f);
+    }
+  }
+
+  // Rows i0..i1-1 scaled by c < bound / ||.|| (magnitudes truncated), norms recomputed exactly;
+  // repeated with a smaller c in the (never observed) case the result is still outside.
+  void shrink(std::size_t i0, std::size_t i1, std::uint64_t n2) {
+    const std::uint64_t r2 = std::uint64_t{1} << (2 * kWq);
+    const std::size_t cols = rbf_.count();
+    auto cq = static_cast<std::uint32_t>(
+        fx::to_fixed((1.0f - 0x1p-21f) / std::sqrt(fx::to_float(n2, 2 * kWq)), 30, 1 << 30));
+    for (int attempt = 0; attempt < 8; ++attempt) {
+      std::uint64_t total = 0;
+      for (std::size_t i = i0; i < i1; ++i) {
+        std::uint64_t s = 0;
+        for (std::size_t k = 0; k < cols; ++k) {
+          const std::int32_t w = W_[i][k];
+          const auto m = static_cast<std::int32_t>((static_cast<std::uint64_t>(w < 0 ? -w : w) * cq) >> 30);
+          W_[i][k] = w < 0 ? -m : m;
+          s += static_cast<std::uint64_t>(static_cast<std::int64_t>(m) * m);
+        }
+        norm2_[i] = s;
+        total += s;
+      }
+      if (total <= r2) return;
+      cq -= cq >> 16;
+    }
+  }
+
+  // Configuration.
+  FixedRbf<N, L> rbf_{};
+  std::array<FastSaturation, N> esat_{}, csat_{};
+  Mat<float, N, N> K1_{};
+  bool k1_diag_ = true;
+  Vec<float, N> lambda_{}, kd_lambda_{}, out_lim_{}, ws_scale_{}, gw_to_fix_{};
+  std::array<std::uint32_t, N> out_lim_bits_{};
+  float kd_ = 0.0f, gamma_alpha_ = 0.0f, nu_ = 0.0f, inv_gamma0_ = 1.0f, alpha_bar_ = 1.0f, alpha0_ = 0.0f;
+  GammaD<float> gamma_d_{};
+  WeightSetKind ws_kind_ = WeightSetKind::RowBall;
+  std::uint32_t input_lim_bits_ = 0, jump_bits_ = 0, max_ts_bits_ = 0, hold_limit_ = 0;
+  float cap2_ = 0.0f, cap1_ = 0.0f;
+  std::uint64_t cap2_q_ = 0, cap1_q_ = 0;
+  Certificate<float, N> cert_{};
+  bool configured_ = false;
+
+  // State.
+  bool initialised_ = false;
+  Vec<float, N> q_hat_{}, integral_{}, u_last_{};
+  std::array<std::array<std::int32_t, L>, N> W_{};
+  std::array<std::uint64_t, N> norm2_{};
+  float alpha_ = 0.0f, t_last_ = 0.0f;
+  bool has_t_last_ = false;
+  std::uint32_t bad_in_row_ = 0;
+  std::uint64_t steps_ = 0, rejected_ = 0, clamp_count_ = 0, sigma_cap_count_ = 0, gain_clip_count_ = 0;
+  std::array<std::uint32_t, L> sigma_{};
+  std::array<std::uint16_t, L> active_{};
+  std::size_t n_active_ = 0;
+  StepTerms<float, N> tm_{};
+};
+
+}  // namespace snarc::core::fast

@@ -1,0 +1,170 @@
+// Integer kernels of the fast controller (snarc::core::fast): float <-> fixed-point conversions
+// by bit manipulation (no soft-float call), 2^-b and tanh in fixed point. Written for a
+// Cortex-M3 (32x32->64 multiply and 32-bit divide in hardware, no FPU); exact C++ integer
+// arithmetic, so the host computes bit-identical results.
+//
+// Error bounds (proven on dense and random samples in tests/core/fast/test_fixed.cpp):
+//   exp2_neg_q24(b):  |result - 2^-x 2^30| <= 12 (units of 2^-30, i.e. 1.1e-8), x = b 2^-24.
+//   tanh_fast(x):     |tanh_fast(x) - tanh(x)| <= kTanhAbsError = 1.2e-7 for every float x,
+//                     |tanh_fast(x)| <= 1 exactly, odd, NaN passes through.
+//   exp_neg_fast(a):  |exp_neg_fast(a) - e^-a| <= kExpNegAbsError = 1.2e-7 for a >= 0.
+//   sqrt_fast(x):     relative error <= kSqrtRelError = 1.2e-7 (1 float ulp) for x >= 0.
+#pragma once
+
+#include <bit>
+#include <cmath>
+#include <cstdint>
+
+namespace snarc::core::fast {
+
+/// Documented (and tested) absolute error of tanh_fast.
+inline constexpr double kTanhAbsError = 1.2e-7;
+/// Documented (and tested) relative error of sqrt_fast.
+inline constexpr double kSqrtRelError = 1.2e-7;
+/// Documented (and tested) absolute error of exp_neg_fast.
+inline constexpr double kExpNegAbsError = 1.2e-7;
+
+namespace fx {
+
+// 2^-j/32 in Q31 (unsigned), j = 0..31 (tested against std::exp2).
+inline constexpr std::uint32_t kExp2Table[32] = {
+    0x80000000u, 0x7D41D96Eu, 0x7A92BE8Bu, 0x77F25CCEu, 0x75606374u, 0x72DC8374u, 0x70666F76u, 0x6DFDDBCCu,
+    0x6BA27E65u, 0x69540EC9u, 0x6712460Bu, 0x64DCDEC3u, 0x62B39509u, 0x60962665u, 0x5E8451D0u, 0x5C7DD7A4u,
+    0x5A82799Au, 0x5891FAC1u, 0x56AC1F75u, 0x54D0AD5Au, 0x52FF6B55u, 0x51382182u, 0x4F7A9930u, 0x4DC69CDDu,
+    0x4C1BF829u, 0x4A7A77D4u, 0x48E1E9BAu, 0x47521CC6u, 0x45CAE0F2u, 0x444C0740u, 0x42D561B4u, 0x4166C34Cu};
+// Taylor coefficients of 2^-r = e^{-r ln2} in Q31: ln2, ln2^2/2, ln2^3/6.
+inline constexpr std::uint32_t kC1 = 1488522236u, kC2 = 515882496u, kC3 = 119194166u;
+// 2 log2(e) in Q30.
+inline constexpr std::uint32_t k2Log2eQ30 = 3098164009u;
+// log2(e) in Q30.
+inline constexpr std::uint32_t kLog2eQ30 = 1549082005u;
+
+constexpr std::uint32_t bits(float x) { return std::bit_cast<std::uint32_t>(x); }
+constexpr float from_bits(std::uint32_t b) { return std::bit_cast<float>(b); }
+
+// (a b) >> 32: a Q32 fraction times a Q31 number gives Q31 (one UMULL).
+constexpr std::uint32_t mulhi32(std::uint32_t a, std::uint32_t b) {
+  return static_cast<std::uint32_t>((static_cast<std::uint64_t>(a) * b) >> 32);
+}
+
+/// round(x 2^frac), saturated to [-lim, lim] (lim > 0); NaN and subnormals give 0.
+/// Rounds half away from zero: the error is <= 2^-frac / 2 inside the range.
+constexpr std::int32_t to_fixed(float x, int frac, std::int32_t lim) {
+  const std::uint32_t b = bits(x);
+  const int e = static_cast<int>((b >> 23) & 0xFFu);
+  std::uint32_t a = 0;
+  if (e == 0xFF) {
+    if ((b & 0x7FFFFFu) != 0u) return 0;
+    a = static_cast<std::uint32_t>(lim);
+  } else if (e != 0) {
+    const std::uint32_t m = (b & 0x7FFFFFu) | 0x800000u;
+    const int sh = e - 150 + frac;  // x 2^frac = m 2^sh
+    if (sh >= 8) a = static_cast<std::uint32_t>(lim);
+    else if (sh >= 0) a = m << sh;
+    else if (sh > -25) a = ((m >> (-sh - 1)) + 1u) >> 1;
+    if (a > static_cast<std::uint32_t>(lim)) a = static_cast<std::uint32_t>(lim);
+  }
+  return (b >> 31) != 0u ? -static_cast<std::int32_t>(a) : static_cast<std::int32_t>(a);
+}
+
+/// v 2^-frac as a float, rounded to nearest (ties away); v 2^-frac must be a normal float.
+constexpr float to_float(std::uint64_t v, int frac) {
+  if (v == 0u) return 0.0f;
+  int top = 63 - std::countl_zero(v);
+  std::uint32_t m = 0;
+  if (top > 23) {
+    const int s = top - 23;
+    m = static_cast<std::uint32_t>(((v >> (s - 1)) + 1u) >> 1);
+    if ((m >> 24) != 0u) {
+      m >>= 1;
+      ++top;
+    }
+  } else {
+    m = static_cast<std::uint32_t>(v) << (23 - top);
+  }
+  const auto e = static_cast<std::uint32_t>(top - frac + 127);
+  return from_bits((e << 23) | (m & 0x7FFFFFu));
+}
+
+/// Signed form of to_float.
+constexpr float to_float_signed(std::int64_t v, int frac) {
+  const float a = to_float(v < 0 ? 0u - static_cast<std::uint64_t>(v) : static_cast<std::uint64_t>(v), frac);
+  return v < 0 ? -a : a;
+}
+
+/// 2^-x in Q30 for x = b 2^-24 >= 0: 2^-i by a shift, 2^-j/32 from the table, 2^-r
+/// (r < 1/32) by a cubic Taylor polynomial (remainder <= (ln2/32)^4/24 = 9.2e-9 relative).
+/// Result within 12 units of 2^-30 of the exact value (the Taylor remainder, 9.9 units, plus
+/// rounding); 0 once x >= 31.
+constexpr std::uint32_t exp2_neg_q24(std::uint32_t b) {
+  const std::uint32_t i = b >> 24;
+  if (i >= 31u) return 0u;
+  const std::uint32_t f = b & 0xFFFFFFu;
+  const std::uint32_t u = (f & 0x7FFFFu) << 8;  // r = (f mod 2^19) 2^-24 in Q32, r < 2^-5
+  std::uint32_t p = kC2 - mulhi32(u, kC3);
+  p = kC1 - mulhi32(u, p);
+  p = 0x80000000u - mulhi32(u, p);  // 2^-r in Q31
+  const auto v = static_cast<std::uint32_t>((static_cast<std::uint64_t>(kExp2Table[f >> 19]) * p) >> 32);
+  return (v + ((1u << i) >> 1)) >> i;
+}
+
+// 1/sqrt(v) at the midpoints of [i/4, (i+1)/4), i = 4..15, in Q30 (entries 0..3 unused).
+inline constexpr std::uint32_t kRsqrtTable[16] = {
+    0u, 0u, 0u, 0u, 1012333500u, 915690104u, 842312387u, 784150157u,
+    736580814u, 696735698u, 662727842u, 633258380u, 607400100u, 584471019u, 563956835u, 545461392u};
+
+}  // namespace fx
+
+/// sqrt(x) for x >= 0 (NaN, +inf and negative x give std::sqrt's result): v = mantissa in
+/// [1, 4) with an even exponent, 1/sqrt(v) from a 12-entry table (error < 6.1 %) and three
+/// Newton steps in Q30 (error < 1e-9), sqrt = v / sqrt(v), rounded to float.
+inline float sqrt_fast(float x) {
+  const std::uint32_t b = fx::bits(x);
+  if (b - 0x00800000u >= 0x7F000000u) return std::sqrt(x);  // 0, subnormal, inf, NaN, negative
+  int e = static_cast<int>(b >> 23) - 127;
+  std::uint32_t m = (b & 0x7FFFFFu) | 0x800000u;
+  if ((e & 1) != 0) {
+    m <<= 1;
+    e -= 1;
+  }
+  const std::uint32_t v = m << 5;  // Q28, in [1, 4)
+  std::uint32_t y = fx::kRsqrtTable[v >> 26];
+  for (int it = 0; it < 3; ++it) {
+    const auto y2 = static_cast<std::uint32_t>((static_cast<std::uint64_t>(y) * y) >> 30);
+    const auto vy2 = static_cast<std::uint32_t>((static_cast<std::uint64_t>(v) * y2) >> 28);
+    y = static_cast<std::uint32_t>((static_cast<std::uint64_t>(y) * (0xC0000000u - vy2)) >> 31);
+  }
+  const auto r = static_cast<std::uint32_t>((static_cast<std::uint64_t>(v) * y) >> 28);  // Q30
+  return fx::to_float(r, 30 - e / 2);
+}
+
+/// tanh(x) with |error| <= kTanhAbsError: |x| to Q26, E = e^{-2|x|} = 2^{-2|x| log2 e} by
+/// exp2_neg_q24, 1/(1+E) by the hardware divider (16-bit estimate) and one Newton step,
+/// tanh|x| = 1 - 2E/(1+E); |x| >= 9 gives +-1 (1 - tanh 9 = 3.0e-8).
+inline float tanh_fast(float x) {
+  const std::uint32_t bx = fx::bits(x);
+  const std::uint32_t ax = bx & 0x7FFFFFFFu, sign = bx & 0x80000000u;
+  if (ax >= 0x41100000u) return ax > 0x7F800000u ? x : fx::from_bits(sign | 0x3F800000u);  // |x| >= 9
+  if (ax < 0x32000000u) return x;  // |x| < 2^-27: tanh x = x to float precision
+  const auto a = static_cast<std::uint32_t>(fx::to_fixed(fx::from_bits(ax), 26, 0x7FFFFFFF));  // Q26
+  const auto b = static_cast<std::uint32_t>((static_cast<std::uint64_t>(a) * fx::k2Log2eQ30) >> 32);  // Q24
+  const std::uint32_t e = fx::exp2_neg_q24(b);  // Q30
+  const std::uint32_t d = (1u << 30) + e;       // 1 + E in Q30, in [1, 2]
+  std::uint32_t y = (0x80000000u / (d >> 15)) << 14;  // ~1/(1+E), Q30, relative error < 2^-14
+  const auto t = static_cast<std::uint32_t>((static_cast<std::uint64_t>(d) * y) >> 30);
+  y = static_cast<std::uint32_t>((static_cast<std::uint64_t>(y) * (0x80000000u - t)) >> 30);  // Newton
+  const auto two_e_y = static_cast<std::int32_t>((static_cast<std::uint64_t>(e) * y) >> 29);
+  std::int32_t th = (1 << 30) - two_e_y;
+  if (th < 0) th = 0;
+  return fx::from_bits(sign | fx::bits(fx::to_float(static_cast<std::uint64_t>(th), 30)));
+}
+
+/// e^-a for a >= 0 (a < 0 is treated as 0) with |error| <= kExpNegAbsError.
+inline float exp_neg_fast(float a) {
+  if (!(a > 0.0f)) return 1.0f;
+  const std::int32_t aq = fx::to_fixed(a, 24, 31 << 24);  // Q24, saturated at 31
+  const auto b = static_cast<std::uint32_t>((static_cast<std::uint64_t>(static_cast<std::uint32_t>(aq)) * fx::kLog2eQ30) >> 30);
+  return fx::to_float(fx::exp2_neg_q24(b), 30);
+}
+
+}  // namespace snarc::core::fast

@@ -1,0 +1,150 @@
+// Loading: read and parse the file, apply the overrides, read every section, then ask the
+// simulator whether the scenario can be built (certificate, workspace, ...).
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "schema.hpp"
+#include "snarc/io/scenario_io.hpp"
+#include "snarc/sim/simulator.hpp"
+
+namespace snarc::io {
+
+namespace {
+
+using detail::Context;
+using detail::Map;
+using detail::Value;
+
+// A section's value, or an empty (null) node when the key is absent.
+Value section(const Map& m, const Context& ctx, const std::string& key) {
+  return m.has(key) ? m.get(key) : Value(ctx, YAML::Node(), key);
+}
+
+// The node that check_scenario's message names ("controllers[1] (tanh): ..."), for its line.
+Value blame_for(const std::string& msg, const Value& root) {
+  const YAML::Node& r = root.node();
+  if (msg.rfind("controllers[", 0) == 0) {
+    const std::size_t close = msg.find(']');
+    if (close != std::string::npos) {
+      const std::string idx = msg.substr(12, close - 12);
+      try {
+        const std::size_t i = std::stoul(idx);
+        if (r["controllers"] && r["controllers"].IsSequence() && i < r["controllers"].size())
+          return Value(root.context(), r["controllers"][i], "controllers[" + idx + "]");
+      } catch (const std::exception&) {
+      }
+    }
+  }
+  for (const char* key : {"plant", "trajectory", "timing", "initial"})
+    if (msg.rfind(key, 0) == 0 && r[key]) return Value(root.context(), r[key], key);
+  return Value(root.context(), YAML::Node(), "");
+}
+
+// Everything after parsing.
+sim::Scenario read_tree(YAML::Node root, Context ctx, const std::vector<std::string>& overrides) {
+  // Overrides first: the result is validated like the file.
+  if (!root.IsDefined() || root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
+  if (!root.IsMap())
+    throw ScenarioError(ctx.file, root.Mark().line + 1, root.Mark().column + 1, "", "a document that is not a mapping",
+                        "a mapping with keys name, seed, timing, plant, trajectory, initial, uncertainty, controllers");
+  for (const auto& o : overrides) ctx.overrides.emplace_back(detail::apply_override_path(root, o), o);
+
+  const Value top(ctx, root, "");
+  const Map m(top, {"name", "seed", "timing", "plant", "trajectory", "initial", "uncertainty", "controllers"});
+  sim::Scenario s{};
+  s.source = ctx.file;
+  m.string("name", s.name);
+  m.uint64("seed", s.seed);
+  detail::read_timing(section(m, ctx, "timing"), s);
+  detail::read_plant(section(m, ctx, "plant"), s);
+  detail::read_trajectory(section(m, ctx, "trajectory"), s);
+  detail::read_initial(section(m, ctx, "initial"), s);
+  detail::read_uncertainty(section(m, ctx, "uncertainty"), s);
+  if (!m.has("controllers")) m.require("controllers");
+  detail::read_controllers(m.get("controllers"), s);
+
+  // What only the simulator can tell (workspace, certificate along the trajectory, ...).
+  const std::string why = sim::check_scenario(s);
+  if (!why.empty()) {
+    const YAML::Mark mk = blame_for(why, top).node().Mark();
+    throw ScenarioError(ctx.file, mk.is_null() ? 0 : mk.line + 1, mk.is_null() ? 0 : mk.column + 1, "", "", "", why);
+  }
+  return s;
+}
+
+// yaml-cpp recurses once per nesting level without a limit: refuse absurd nesting (flow
+// brackets, or indentation/dash chains) before parsing, so hostile input cannot overflow the stack.
+bool too_deep(const std::string& text) {
+  constexpr int kMax = 256;
+  int depth = 0;
+  char quote = 0;
+  bool comment = false, line_start = true;
+  int lead = 0;
+  for (char c : text) {
+    if (c == '\n') {
+      comment = false;
+      line_start = true;
+      lead = 0;
+      continue;
+    }
+    // Leading spaces and "- " chains count as block nesting.
+    if (line_start && (c == ' ' || c == '-' || c == '\t')) {
+      if (++lead > 4 * kMax) return true;
+    } else {
+      line_start = false;
+    }
+    if (comment) continue;
+    if (quote) {
+      if (c == quote) quote = 0;
+      continue;
+    }
+    if (c == '#') comment = true;
+    else if (c == '"' || c == '\'') quote = c;
+    else if (c == '[' || c == '{') {
+      if (++depth > kMax) return true;
+    } else if ((c == ']' || c == '}') && depth > 0) {
+      --depth;
+    }
+  }
+  return false;
+}
+
+}  // namespace
+
+sim::Scenario load_scenario_text(const std::string& text, const std::string& name,
+                                 const std::vector<std::string>& overrides, const std::string& base_dir) {
+  Context ctx;
+  ctx.file = name;
+  ctx.base_dir = base_dir;
+  YAML::Node root;
+  if (too_deep(text)) throw ScenarioError(name, 0, 0, "", "", "", "malformed YAML: nested deeper than 256 levels");
+  // Malformed YAML: yaml-cpp's message with its position.
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw ScenarioError(name, e.mark.is_null() ? 0 : e.mark.line + 1, e.mark.is_null() ? 0 : e.mark.column + 1, "",
+                        "", "", "malformed YAML: " + e.msg);
+  }
+  try {
+    return read_tree(root, ctx, overrides);
+  } catch (const YAML::Exception& e) {
+    // Should not happen (every access is checked); never let it escape unexplained.
+    throw ScenarioError(name, e.mark.is_null() ? 0 : e.mark.line + 1, 0, "", "", "", "YAML error: " + e.msg);
+  }
+}
+
+sim::Scenario load_scenario(const std::string& path, const std::vector<std::string>& overrides) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) throw ScenarioError(path, 0, 0, "", "", "", "is a folder, not a scenario file");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ScenarioError(path, 0, 0, "", "", "", "cannot open the scenario file (no such file or not readable)");
+  std::ostringstream text;
+  text << in.rdbuf();
+  const fs::path dir = fs::absolute(fs::path(path), ec).parent_path();
+  return load_scenario_text(text.str(), path, overrides, dir.string());
+}
+
+}  // namespace snarc::io

@@ -1,0 +1,30 @@
+// Internal: one reader per section of the scenario schema (docs/scenarios.md). Each reader
+// overlays the fields present in the YAML onto an already default-filled struct.
+#pragma once
+
+#include <cstddef>
+
+#include "snarc/sim/scenario.hpp"
+#include "yaml_reader.hpp"
+
+namespace snarc::io::detail {
+
+/// timing: sample_period, plant_step, duration, final_window, divergence_velocity.
+void read_timing(const Value& v, sim::Scenario& s);
+/// plant: kind, arm, model, motors_enabled, pwm_bits, joint_defaults, joints. Sets N.
+void read_plant(const Value& v, sim::Scenario& s);
+/// trajectory: kind infinity | joint_sinusoid (needs N and the arm).
+void read_trajectory(const Value& v, sim::Scenario& s);
+/// initial: q, relative, qd.
+void read_initial(const Value& v, sim::Scenario& s);
+/// uncertainty: mass, friction, damping, motor, initial_q, disturbance, reseed_disturbance.
+void read_uncertainty(const Value& v, sim::Scenario& s);
+/// controllers: a sequence of controller entries (with base: inheritance).
+void read_controllers(const Value& v, sim::Scenario& s);
+
+/// Default-filled controller specs for N joints (the core's ControllerParams defaults).
+sim::SnarcSpec default_snarc(std::size_t n);
+/// The keys of a snarc controller entry (besides name, type, base) into c.
+void read_snarc(const Map& m, const Value& v, const sim::Scenario& s, sim::SnarcSpec& c);
+
+}  // namespace snarc::io::detail

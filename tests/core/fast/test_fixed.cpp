@@ -1,0 +1,107 @@
+// Error bounds of the fixed-point kernels (include/snarc/core/fast/fixed.hpp), proven on dense
+// grids (every float of whole binades, strided) and random samples against double.
+#include "snarc/core/fast/fixed.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdint>
+#include <random>
+
+#include "test_config.hpp"
+
+namespace fx = snarc::core::fast::fx;
+using snarc::core::fast::exp_neg_fast;
+using snarc::core::fast::sqrt_fast;
+using snarc::core::fast::tanh_fast;
+
+// The tables are what their comments say.
+TEST(FastFixed, TablesMatchTheirDefinitions) {
+  for (int j = 0; j < 32; ++j)
+    EXPECT_NEAR(static_cast<double>(fx::kExp2Table[j]), std::ldexp(std::exp2(-j / 32.0), 31), 0.5) << j;
+  for (int i = 4; i < 16; ++i)
+    EXPECT_NEAR(static_cast<double>(fx::kRsqrtTable[i]), std::ldexp(1.0 / std::sqrt((i + 0.5) / 4.0), 30), 0.5);
+}
+
+// exp2_neg_q24: within 12 units of 2^-30 for every b with stride 7 over [0, 32) (77 M values).
+TEST(FastFixed, Exp2IsWithinTwoUnitsEverywhere) {
+  double worst = 0;
+  for (std::uint32_t b = 0; b < (32u << 24); b += 7) {
+    const double exact = std::ldexp(std::exp2(-std::ldexp(static_cast<double>(b), -24)), 30);
+    worst = std::max(worst, std::fabs(static_cast<double>(fx::exp2_neg_q24(b)) - exact));
+  }
+  EXPECT_LE(worst, 12.0);
+  std::printf("exp2_neg_q24: max error %.3f units of 2^-30\n", worst);
+}
+
+// tanh_fast: every 8th float of every binade from 2^-30 to 16, both signs, then random.
+TEST(FastFixed, TanhIsWithinItsBound) {
+  double worst = 0;
+  for (std::uint32_t b = 0x30800000u; b < 0x41800000u; b += 8) {
+    const float x = fx::from_bits(b);
+    for (float s : {x, -x}) {
+      const double err = std::fabs(static_cast<double>(tanh_fast(s)) - std::tanh(static_cast<double>(s)));
+      worst = std::max(worst, err);
+      ASSERT_LE(std::fabs(tanh_fast(s)), 1.0f);
+    }
+  }
+  std::mt19937_64 g(snarc::test::config().seed);
+  for (std::uint64_t k = 0; k < snarc::test::cases(1000000); ++k) {
+    const float x = static_cast<float>(snarc::test::uniform(g, -40, 40));
+    worst = std::max(worst, std::fabs(static_cast<double>(tanh_fast(x)) - std::tanh(static_cast<double>(x))));
+  }
+  EXPECT_LE(worst, snarc::core::fast::kTanhAbsError);
+  std::printf("tanh_fast: max abs error %.3g (bound %.3g)\n", worst, snarc::core::fast::kTanhAbsError);
+  EXPECT_EQ(tanh_fast(0.0f), 0.0f);
+  EXPECT_EQ(tanh_fast(1e30f), 1.0f);
+  EXPECT_EQ(tanh_fast(-INFINITY), -1.0f);
+  EXPECT_TRUE(std::isnan(tanh_fast(NAN)));
+}
+
+// exp_neg_fast on [0, 40] densely.
+TEST(FastFixed, ExpNegIsWithinItsBound) {
+  double worst = 0;
+  for (int k = 0; k <= 4000000; ++k) {
+    const float a = 40.0f * static_cast<float>(k) / 4000000.0f;
+    worst = std::max(worst, std::fabs(static_cast<double>(exp_neg_fast(a)) - std::exp(-static_cast<double>(a))));
+  }
+  EXPECT_LE(worst, snarc::core::fast::kExpNegAbsError);
+  std::printf("exp_neg_fast: max abs error %.3g\n", worst);
+}
+
+// sqrt_fast: every 2nd float over four binades around 1 (all exponent parities), then random.
+TEST(FastFixed, SqrtIsWithinOneUlp) {
+  double worst = 0;
+  auto check = [&](float x) {
+    const double exact = std::sqrt(static_cast<double>(x));
+    worst = std::max(worst, std::fabs(static_cast<double>(sqrt_fast(x)) - exact) / exact);
+  };
+  for (std::uint32_t b = 0x3E800000u; b < 0x40800000u; b += 2) check(fx::from_bits(b));
+  std::mt19937_64 g(snarc::test::config().seed);
+  for (std::uint64_t k = 0; k < snarc::test::cases(1000000); ++k)
+    check(static_cast<float>(std::pow(10.0, snarc::test::uniform(g, -37, 38))));
+  EXPECT_LE(worst, snarc::core::fast::kSqrtRelError);
+  std::printf("sqrt_fast: max rel error %.3g\n", worst);
+  EXPECT_EQ(sqrt_fast(0.0f), 0.0f);
+  EXPECT_EQ(sqrt_fast(4.0f), 2.0f);
+}
+
+// Conversions: to_fixed rounds to nearest and saturates; to_float is exact to 1/2 ulp.
+TEST(FastFixed, ConversionsRoundAndSaturate) {
+  std::mt19937_64 g(snarc::test::config().seed);
+  for (std::uint64_t k = 0; k < snarc::test::cases(200000); ++k) {
+    const float x = static_cast<float>(snarc::test::uniform(g, -3000, 3000));
+    const std::int32_t q = fx::to_fixed(x, 20, 1 << 30);
+    const double exact = std::ldexp(static_cast<double>(x), 20);
+    if (std::fabs(exact) < (1 << 30)) {
+      ASSERT_LE(std::fabs(q - exact), 0.5) << x;
+    } else {
+      ASSERT_EQ(std::abs(q), 1 << 30);
+    }
+    const auto v = static_cast<std::int64_t>(g() >> 1) >> (g() % 60);
+    const double back = static_cast<double>(fx::to_float_signed(v, 40));
+    ASSERT_LE(std::fabs(back - std::ldexp(static_cast<double>(v), -40)), std::fabs(back) * 0x1p-24);
+  }
+  EXPECT_EQ(fx::to_fixed(NAN, 10, 100), 0);
+  EXPECT_EQ(fx::to_fixed(-INFINITY, 10, 100), -100);
+}

@@ -1,0 +1,3 @@
+# defect: controller name with a space
+controllers:
+  - name: my controller

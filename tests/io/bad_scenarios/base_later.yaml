@@ -1,0 +1,4 @@
+# defect: base naming a later controller
+controllers:
+  - {name: tanh, base: eq29}
+  - {name: eq29}

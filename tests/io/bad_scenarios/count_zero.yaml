@@ -1,0 +1,4 @@
+# defect: network without neurons
+controllers:
+  - name: eq29
+    network: {count: 0}

@@ -1,0 +1,4 @@
+# defect: infinite duration
+timing: {duration: .inf}
+controllers:
+  - name: eq29

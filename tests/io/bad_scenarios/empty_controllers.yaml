@@ -1,0 +1,2 @@
+# defect: no controller
+controllers: []

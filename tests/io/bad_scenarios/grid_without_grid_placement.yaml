@@ -1,0 +1,4 @@
+# defect: grid given with trajectory placement
+controllers:
+  - name: eq29
+    network: {grid: [2, 2, 2, 2, 2, 2]}

@@ -1,0 +1,4 @@
+# defect: unclosed flow mapping
+timing: {duration: 3
+controllers:
+  - name: eq29

@@ -1,0 +1,3 @@
+# defect: controller without a name
+controllers:
+  - {type: snarc, kd: 18}

@@ -1,0 +1,4 @@
+# defect: a NaN gain
+controllers:
+  - name: eq29
+    kd: .nan

@@ -1,0 +1,4 @@
+# defect: negative observer gain
+controllers:
+  - name: eq29
+    kd: -18

@@ -1,0 +1,2 @@
+# defect: controllers missing
+name: x

@@ -1,0 +1,2 @@
+# defect: document that is a list
+- name: eq29

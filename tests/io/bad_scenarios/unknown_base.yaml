@@ -1,0 +1,4 @@
+# defect: base naming no controller
+controllers:
+  - name: eq29
+  - {name: tanh, base: eq30}

@@ -1,0 +1,4 @@
+# defect: a PD gain on a snarc controller
+controllers:
+  - name: eq29
+    Kp: [1, 2]

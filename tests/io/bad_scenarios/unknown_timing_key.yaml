@@ -1,0 +1,4 @@
+# defect: timing key misspelled
+timing: {duraton: 3}
+controllers:
+  - name: eq29

@@ -1,0 +1,4 @@
+# defect: top-level key misspelled
+name: x
+controlers:
+  - name: eq29

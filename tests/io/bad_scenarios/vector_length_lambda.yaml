@@ -1,0 +1,4 @@
+# defect: three gains for two joints
+controllers:
+  - name: eq29
+    Lambda: [46, 42, 40]

@@ -1,0 +1,2 @@
+# defect: controllers as a mapping
+controllers: {name: eq29}

@@ -1,0 +1,4 @@
+# defect: a word where a number belongs
+timing: {duration: long}
+controllers:
+  - name: eq29
