@@ -5,4 +5,5 @@ cd "$(dirname "$0")/.."
 bash scripts/setup.sh
 cmake --preset release
 cmake --build --preset release
+mkdir -p out
 ./build/release/bin/snarc compare -o out/paper_scara

@@ -24,3 +24,7 @@ const char* use_status(core::Status s) { return core::to_string(s); }
 
 // Every member of the controller, at the firmware's scalar type, for N = 2 and ell = 32.
 template class snarc::core::Controller<SNARC_FW_SCALAR, 2, 32>;
+
+// The fast variant too (include/snarc/core/fast), for ell = 32.
+#include "snarc/core/fast/controller.hpp"
+template class snarc::core::fast::Controller<2, 32>;

@@ -29,4 +29,8 @@ void read_encoder_counts(std::int32_t* counts);
 /// Sets the signed duties (clamped to +/-kDutyMax), one per joint, applied at once.
 void write_pwm_duty(const std::int16_t* duty);
 
+/// Simulated boards: the plant's true joint angles (rad), for the indices, and true. Real
+/// boards know only the encoders: false.
+bool read_true_positions(double* q);
+
 }  // namespace snarc::fw::board

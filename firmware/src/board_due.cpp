@@ -92,6 +92,9 @@ void write_pwm_duty(const std::int16_t* duty) {
   }
 }
 
+// A real arm: only the encoders are known.
+bool read_true_positions(double*) { return false; }
+
 }  // namespace board
 }  // namespace snarc::fw
 

@@ -15,6 +15,14 @@
 
 namespace snarc::fw {
 
+// The firmware's hardware constants must be the scenario's (generated/fw_scenario.hpp).
+static_assert(hw::kCountsPerRev == scenario::kCountsPerRev[0] && hw::kCountsPerRev == scenario::kCountsPerRev[1],
+              "encoder resolution differs from the scenario's");
+static_assert(hw::kSupplyVolts == scenario::kVoltageLimit[0] && hw::kSupplyVolts == scenario::kVoltageLimit[1],
+              "supply voltage differs from the scenario's voltage limit");
+static_assert(scenario::kPwmBits == 13 && board::kDutyMax == 4095, "the board's PWM is 13-bit signed");
+static_assert(hw::kSamplePeriod == scenario::kSamplePeriod, "sample period differs from the scenario's");
+
 /// Mean and maximum of a per-sample instruction count.
 struct CountStats {
   std::uint64_t sum = 0;
@@ -28,41 +36,51 @@ struct CountStats {
   double mean() const { return n ? static_cast<double>(sum) / n : 0.0; }
 };
 
-template <std::size_t L>
+/// The loop with controller C (ExactController<L> or FastController<L>; default FwController<L>).
+template <std::size_t L, class C = FwController<L>>
 class ControlLoop {
  public:
-  /// Run of `duration` s along `ref`, indices' final window `final_window` s; the arm is
-  /// assumed at rest at q_d(0) when the loop starts (encoder counts are relative to it).
+  /// Run of `duration` s along `ref`, indices' final window `final_window` s. The encoders
+  /// count from the home pose q_d(0) (homing: its absolute count is known); the arm starts at
+  /// rest at the scenario's initial position and the controller is reset at the first sample.
   ControlLoop(const Figure8& ref, double duration, double final_window)
       : ref_(ref), samples_(static_cast<std::uint32_t>(std::lround(duration * hw::kSampleHz))),
         indices_(duration, final_window) {}
 
-  /// Configures and resets the controller at the home position; Ok when ready to start.
-  /// The parameters are built on the stack and copied into the controller (one copy in RAM).
+  /// Configures the controller; Ok when ready to start. The parameters are built on the
+  /// stack and copied into the controller (one copy in RAM).
   core::Status init() {
     core::ControllerParams<Scalar, kN, L> params{};
     if (core::Status s = make_params<L>(ref_, params); !core::ok(s)) return s;
     if (core::Status s = ctrl_.configure(params); !core::ok(s)) return s;
     ScalarReference r0;
     if (!reference_at(ref_, 0.0, r0)) return core::Status::InputOutOfRange;
-    for (std::size_t i = 0; i < kN; ++i) home_[i] = static_cast<double>(r0.q[i]);
-    ctrl_.reset(r0.q);
+    for (std::size_t i = 0; i < kN; ++i) {
+      home_[i] = r0.q_exact[i];
+      home_count_[i] = static_cast<std::int64_t>(std::floor(home_[i] * hw::kCountsPerRev / kTwoPi));
+      initial_[i] = scenario::kInitialQ[i] + (scenario::kInitialRelative ? home_[i] : 0.0);
+    }
+    k_ = 0;
     return core::Status::Ok;
   }
 
-  /// Joint angles (rad) at which the encoders read zero.
+  /// Joint angles (rad) of the home pose, where the encoders read zero.
   const std::array<double, kN>& home() const { return home_; }
+  /// The arm's initial position (rad), from the scenario.
+  const std::array<double, kN>& initial_position() const { return initial_; }
 
   /// One sample; stops the board after the last one.
   void on_sample() {
     if (k_ >= samples_) return;
     const double t = static_cast<double>(k_) * hw::kSamplePeriod;
-    // Measurement: counts to rad about the home position.
+    // Measurement: the absolute count (home count + counts since home) to rad, as the
+    // host's encoder model (count * 2 pi / cpr).
     std::int32_t counts[kN];
     board::read_encoder_counts(counts);
     core::Vec<Scalar, kN> q{};
     for (std::size_t i = 0; i < kN; ++i)
-      q[i] = static_cast<Scalar>(home_[i] + counts[i] * (6.283185307179586 / hw::kCountsPerRev));
+      q[i] = static_cast<Scalar>(static_cast<double>(home_count_[i] + counts[i]) * kTwoPi / hw::kCountsPerRev);
+    if (k_ == 0) ctrl_.reset(q);  // the controller starts at the first measured position
     // Reference and controller step, each timed.
     ScalarReference r;
     bool ref_ok = true;
@@ -75,12 +93,15 @@ class ControlLoop {
     if (!core::ok(st) || !ref_ok) ++rejected_;
     // Command: volts to signed duty, rounded and clamped.
     std::int16_t duty[kN];
-    double e[kN], v[kN];
+    double e[kN], v[kN], q_true[kN];
+    const bool have_truth = board::read_true_positions(q_true);
     for (std::size_t i = 0; i < kN; ++i) {
       const double d = std::round(static_cast<double>(u[i]) / hw::kSupplyVolts * board::kDutyMax);
       const double dc = d > board::kDutyMax ? board::kDutyMax : (d < -board::kDutyMax ? -board::kDutyMax : d);
       duty[i] = static_cast<std::int16_t>(dc);
-      e[i] = static_cast<double>(q[i] - r.q[i]);
+      // Tracking error as the host simulator's indices: true angle minus q_d (both double)
+      // on a simulated board; the measured angle on a real one.
+      e[i] = (have_truth ? q_true[i] : static_cast<double>(q[i])) - r.q_exact[i];
       v[i] = static_cast<double>(u[i]);  // rms(u) of the command, as snarc::sim::IndexAccumulator
     }
     board::write_pwm_duty(duty);
@@ -96,14 +117,16 @@ class ControlLoop {
   const CountStats& step_instructions() const { return step_instr_; }
   const CountStats& reference_instructions() const { return ref_instr_; }
   std::uint32_t rejected() const { return rejected_; }
-  const FwController<L>& controller() const { return ctrl_; }
+  const C& controller() const { return ctrl_; }
 
  private:
   Figure8 ref_;
   std::uint32_t samples_;
   Indices<kN> indices_;
-  FwController<L> ctrl_{};
-  std::array<double, kN> home_{};
+  C ctrl_{};
+  static constexpr double kTwoPi = 6.283185307179586476925286766559;
+  std::array<double, kN> home_{}, initial_{};
+  std::array<std::int64_t, kN> home_count_{};
   std::uint32_t k_ = 0;
   std::uint32_t rejected_ = 0;
   volatile bool done_ = false;

@@ -4,6 +4,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <type_traits>
 
 #include "control_setup.hpp"
 #include "instr_count.hpp"
@@ -11,9 +12,11 @@
 
 namespace snarc::fw::controller_bench {
 
-/// Prints "step.l<L>: mean .. max .." and "rbf.l<L>: ..." lines; false if a step failed.
-template <std::size_t L>
-bool run_and_report(FwController<L>& ctrl, core::ControllerParams<Scalar, kN, L>& params) {
+/// Prints "<prefix>step.l<L>: mean .. max .." (and for the exact controller "rbf.l<L>: ...")
+/// lines; false if a step failed. C is ExactController<L> or FastController<L>.
+template <std::size_t L, class C>
+bool run_and_report(C& ctrl, core::ControllerParams<Scalar, kN, L>& params, const char* prefix = "") {
+  constexpr bool kExact = std::is_same_v<C, ExactController<L>>;
   constexpr int kSteps = 256;
   constexpr double kTs = 1e-3;
   const Figure8 ref{};
@@ -24,6 +27,7 @@ bool run_and_report(FwController<L>& ctrl, core::ControllerParams<Scalar, kN, L>
   // Each step at a reference sample, the measurement 2 mrad off the reference.
   std::uint64_t sum = 0, rbf_sum = 0;
   std::uint32_t worst = 0, rbf_worst = 0;
+  std::uint64_t active_sum = 0;
   bool ok = true;
   for (int k = 0; k < kSteps; ++k) {
     const double t = k * kTs;
@@ -37,18 +41,30 @@ bool run_and_report(FwController<L>& ctrl, core::ControllerParams<Scalar, kN, L>
     ok = ok && core::ok(st);
     sum += n;
     worst = n > worst ? n : worst;
-    // The RBF layer alone (the dominant cost: one expf per centre).
-    core::Vec<Scalar, L> sigma{};
-    auto rbf = [&] { params.network.evaluate(core::RbfNetwork<Scalar, kN, L>::input(r.q, r.qd, r.qdd), sigma); };
-    const std::uint32_t m = icount::measure_instructions(rbf);
+    // The RBF layer alone (exact: one expf per centre; fast: the fixed-point layer).
+    std::uint32_t m = 0;
+    if constexpr (kExact) {
+      core::Vec<Scalar, L> sigma{};
+      auto rbf = [&] { params.network.evaluate(core::RbfNetwork<Scalar, kN, L>::input(r.q, r.qd, r.qdd), sigma); };
+      m = icount::measure_instructions(rbf);
+    } else {
+      std::uint16_t idx[L];
+      std::uint32_t sigma[L];
+      std::uint64_t s1 = 0;
+      auto rbf = [&] { (void)ctrl.rbf().evaluate(r.q, r.qd, r.qdd, idx, sigma, s1); };
+      m = icount::measure_instructions(rbf);
+      active_sum += ctrl.active_count();
+    }
     rbf_sum += m;
     rbf_worst = m > rbf_worst ? m : rbf_worst;
   }
-  Line{}.str("step.l").num(L).str(": mean ").fixed(static_cast<double>(sum) / kSteps, 1).str(" max ")
+  Line{}.str(prefix).str("step.l").num(L).str(": mean ").fixed(static_cast<double>(sum) / kSteps, 1).str(" max ")
       .num(worst).str(" budget ").num(84000).emit();
-  Line{}.str("rbf.l").num(L).str(": mean ").fixed(static_cast<double>(rbf_sum) / kSteps, 1).str(" max ")
+  Line{}.str(prefix).str("rbf.l").num(L).str(": mean ").fixed(static_cast<double>(rbf_sum) / kSteps, 1).str(" max ")
       .num(rbf_worst).emit();
-  Line{}.str("ram.controller.l").num(L).str(": ").num(static_cast<std::int64_t>(sizeof(FwController<L>))).str(" bytes").emit();
+  Line{}.str(prefix).str("ram.controller.l").num(L).str(": ").num(static_cast<std::int64_t>(sizeof(C))).str(" bytes").emit();
+  if constexpr (!kExact)
+    Line{}.str(prefix).str("active.l").num(L).str(": mean ").fixed(static_cast<double>(active_sum) / kSteps, 1).emit();
   return ok;
 }
 

@@ -6,6 +6,7 @@
 
 #include "instr_count.hpp"
 #include "line.hpp"
+#include "snarc/core/fast/fixed.hpp"
 
 namespace snarc::fw::libm_bench {
 namespace {
@@ -24,6 +25,11 @@ __attribute__((noinline)) void call_exp(void*) { g_yd = std::exp(g_xd); }
 __attribute__((noinline)) void call_tanh(void*) { g_yd = std::tanh(g_xd); }
 __attribute__((noinline)) void call_fma(void*) { g_yf = g_af * g_bf + g_xf; }
 __attribute__((noinline)) void call_load_store(void*) { g_yf = g_xf; }
+// The fast variant's kernels (include/snarc/core/fast/fixed.hpp) and float sqrt / add.
+__attribute__((noinline)) void call_sqrtf(void*) { g_yf = std::sqrt(g_xf * g_xf); }
+__attribute__((noinline)) void call_fmul(void*) { g_yf = g_xf * g_xf; }
+__attribute__((noinline)) void call_fadd(void*) { g_yf = g_xf + g_af; }
+__attribute__((noinline)) void call_tanh_fast(void*) { g_yf = core::fast::tanh_fast(g_xf); }
 
 // Mean and max over the sweep, minus the volatile load/store measured by call_load_store.
 void sweep(const char* name, void (*fn)(void*), std::uint32_t base) {
@@ -54,6 +60,10 @@ void run_and_report() {
   sweep("exp", call_exp, base);
   sweep("tanh", call_tanh, base);
   sweep("fmul_fadd", call_fma, base);
+  sweep("fmul", call_fmul, base);
+  sweep("fadd", call_fadd, base);
+  sweep("sqrtf_of_square", call_sqrtf, base);
+  sweep("tanh_fast", call_tanh_fast, base);
 }
 
 }  // namespace snarc::fw::libm_bench

@@ -1,5 +1,5 @@
 // Benchmark image for QEMU (run with -icount shift=10): calibrates the instruction counter,
-// times the soft-float library and the controller step for ell = 16, 32, 64, and prints one
+// times the soft-float library and the controller step (exact and fast) for ell = 16, 32, 64, and prints one
 // "key: value" per line. Exit status 0 when the calibration holds and every step succeeded.
 #include "calibration.hpp"
 #include "controller_bench.hpp"
@@ -13,9 +13,12 @@ namespace {
 using namespace snarc::fw;
 
 // Controllers and their parameters are large: static storage, not the stack.
-FwController<16> g_c16;
-FwController<32> g_c32;
-FwController<64> g_c64;
+ExactController<16> g_c16;
+ExactController<32> g_c32;
+ExactController<64> g_c64;
+FastController<16> g_f16;
+FastController<32> g_f32;
+FastController<64> g_f64;
 snarc::core::ControllerParams<Scalar, kN, 16> g_p16;
 snarc::core::ControllerParams<Scalar, kN, 32> g_p32;
 snarc::core::ControllerParams<Scalar, kN, 64> g_p64;
@@ -32,6 +35,10 @@ extern "C" int app_main() {
   bool steps_ok = controller_bench::run_and_report<16>(g_c16, g_p16);
   steps_ok = controller_bench::run_and_report<32>(g_c32, g_p32) && steps_ok;
   steps_ok = controller_bench::run_and_report<64>(g_c64, g_p64) && steps_ok;
+  // The same for the fast variant (fixed-point RBF layer, see include/snarc/core/fast).
+  steps_ok = controller_bench::run_and_report<16>(g_f16, g_p16, "fast.") && steps_ok;
+  steps_ok = controller_bench::run_and_report<32>(g_f32, g_p32, "fast.") && steps_ok;
+  steps_ok = controller_bench::run_and_report<64>(g_f64, g_p64, "fast.") && steps_ok;
   const bool ok = calibrated && steps_ok;
   Line{}.str("snarc-fw bench: ").str(ok ? "ok" : (calibrated ? "STEP FAILED" : "CALIBRATION FAILED")).emit();
   return ok ? 0 : 1;

@@ -1,4 +1,5 @@
-// Processor-in-the-loop image: the controller (float, N = 2, ell = SNARC_FW_ELL) runs from
+// Processor-in-the-loop image: the controller (float, N = 2, ell = SNARC_FW_ELL; exact, or the
+// fast variant with -DSNARC_FW_FAST=1) runs from
 // the sample interrupt for 10 s against the board (on QEMU: the simulated arm), then prints
 // the paper's indices and the per-step instruction counts and exits with 0 when all is well.
 #include "control_loop.hpp"
@@ -32,7 +33,11 @@ void print_index(const char* name, double j0, double j1, int decimals) {
 }  // namespace
 
 extern "C" int app_main() {
-  Line{}.str("snarc-fw loop: ell=").num(SNARC_FW_ELL).str(" T=").fixed(kDuration, 1).str(" s").emit();
+  Line{}.str("snarc-fw loop: ").str(SNARC_FW_FAST ? "fast" : "exact").str(" ell=").num(SNARC_FW_ELL).str(" T=").fixed(kDuration, 1).str(" s").emit();
+  Line{}.str("loop.scenario: ").str(scenario::kName).str(" ").str(scenario::kController).emit();
+#if SNARC_FW_QEMU
+  Line{}.str("loop.plant_step_us: ").fixed(sim::plant_step() * 1e6, 1).emit();
+#endif
   icount::start_free_running();
   icount::calibrate();
   if (const auto s = g_loop.init(); !snarc::core::ok(s)) {
@@ -40,7 +45,7 @@ extern "C" int app_main() {
     return 2;
   }
 #if SNARC_FW_QEMU
-  sim::set_initial_state(g_loop.home());
+  sim::set_initial_state(g_loop.initial_position(), {scenario::kInitialQd[0], scenario::kInitialQd[1]}, g_loop.home());
 #endif
   // Run: the sample interrupt does all the work, the main thread sleeps.
   board::start(hw::kSampleHz, on_sample);
@@ -49,10 +54,10 @@ extern "C" int app_main() {
   // Indices, per joint: rad and V.
   const auto& ix = g_loop.indices();
   Line{}.str("loop.samples: ").num(static_cast<std::int64_t>(ix.samples())).emit();
-  print_index("rms_e_rad", ix.rms_e(0), ix.rms_e(1), 6);
+  print_index("rms_e_rad", ix.rms_e(0), ix.rms_e(1), 9);
   print_index("rms_u_V", ix.rms_u(0), ix.rms_u(1), 6);
-  print_index("e_M_rad", ix.e_max(0), ix.e_max(1), 6);
-  print_index("e_f_rad", ix.e_final(0), ix.e_final(1), 6);
+  print_index("e_M_rad", ix.e_max(0), ix.e_max(1), 9);
+  print_index("e_f_rad", ix.e_final(0), ix.e_final(1), 9);
   // Cost per sample, in instructions.
   const auto& st = g_loop.step_instructions();
   const auto& rf = g_loop.reference_instructions();

@@ -1,11 +1,13 @@
 // The desired joint trajectory of the experiment: the host's infinity path
 // (snarc::sim::InfinityPath, header-only: x = cx + a sin wt, y = cy + a sin 2wt, analytic
-// IK, qd = J^-1 pd, qdd = J^-1 (pdd - J' qd)) with its default parameters, so the firmware
-// and the host simulator track the very same reference.
+// IK, qd = J^-1 pd, qdd = J^-1 (pdd - J' qd)) with the scenario's parameters
+// (generated/fw_scenario.hpp), so the firmware and the host simulator track the very same
+// reference, computed in double in both.
 #pragma once
 
 #include <array>
 
+#include "fw_scenario.hpp"
 #include "snarc/sim/trajectory.hpp"
 
 namespace snarc::fw {
@@ -15,9 +17,9 @@ struct JointReference {
   std::array<double, 2> q{}, qd{}, qdd{};
 };
 
-/// The figure eight; defaults: centre (0.63 m, 0), amplitude 0.25 m, 1 rad/s, default arm.
+/// The figure eight of the scenario (paper_scara: centre (0.63 m, 0), amplitude 0.25 m, 1 rad/s).
 struct Figure8 {
-  sim::InfinityPathParams params{};
+  sim::InfinityPathParams params = scenario::path_params();
 
   /// Path period, s.
   double period() const { return 6.283185307179586 / params.omega; }

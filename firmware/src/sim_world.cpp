@@ -1,7 +1,9 @@
-// The simulated robot: host plant model with default parameters, one RK4 step per sample.
+// The simulated robot: the host plant model with the scenario's parameters
+// (generated/fw_scenario.hpp), RK4 with step SNARC_FW_PLANT_STEP (s).
 #include "sim_world.hpp"
 
 #include "board.hpp"
+#include "fw_scenario.hpp"
 #include "hw_config.hpp"
 #include "snarc/plant/analytic_plant2.hpp"
 #include "snarc/plant/encoder.hpp"
@@ -17,11 +19,15 @@ static_assert(pl::EncoderParams{}.counts_per_rev == hw::kCountsPerRev);
 static_assert(pl::PwmParams{}.u_max == hw::kSupplyVolts);
 static_assert(pl::PwmParams{}.max_count() == board::kDutyMax);
 
-// Plant RK4 step: one per 1 ms sample (host default 0.1 ms; see docs/embedded.md).
-constexpr double kPlantStep = 1e-3;
+// Plant RK4 step, s: 0.5 ms by default (2 steps per sample; the scenario's is 0.1 ms), set by
+// -DSNARC_FW_PLANT_STEP=... (CMake SNARC_FW_PLANT_STEP). See docs/embedded.md.
+#ifndef SNARC_FW_PLANT_STEP
+#define SNARC_FW_PLANT_STEP 5e-4
+#endif
+constexpr double kPlantStep = SNARC_FW_PLANT_STEP;
 
 pl::AnalyticPlant2Params plant_params() {
-  pl::AnalyticPlant2Params p{};
+  pl::AnalyticPlant2Params p = scenario::plant_params();
   p.h_int = kPlantStep;
   return p;
 }
@@ -36,9 +42,10 @@ std::uint32_t g_plant_errors = 0;
 
 }  // namespace
 
-void set_initial_state(const std::array<double, 2>& q0) {
-  g_plant.reset(q0, {0.0, 0.0});
-  for (std::size_t i = 0; i < 2; ++i) g_count0[i] = g_encoder[i].count(q0[i]);
+void set_initial_state(const std::array<double, 2>& q0, const std::array<double, 2>& qd0,
+                       const std::array<double, 2>& q_zero) {
+  g_plant.reset(q0, qd0);
+  for (std::size_t i = 0; i < 2; ++i) g_count0[i] = g_encoder[i].count(q_zero[i]);
   g_duty[0] = g_duty[1] = 0;
   g_t = 0.0;
   g_plant_errors = 0;
@@ -69,5 +76,6 @@ void advance() {
 
 std::array<double, 2> true_q() { return g_plant.q(); }
 std::uint32_t plant_errors() { return g_plant_errors; }
+double plant_step() { return kPlantStep; }
 
 }  // namespace snarc::fw::sim

@@ -1,6 +1,6 @@
 // The simulated robot behind the simulated boards: the host plant model
-// (snarc::plant::AnalyticPlant2 with its defaults, in double), quantizing encoders and the
-// latched PWM duties. Plain C++ (no registers), so the QEMU board and the host-side test
+// (snarc::plant::AnalyticPlant2 with the scenario's parameters, in double), quantizing
+// encoders and the latched PWM duties. Plain C++ (no registers), so the QEMU board and the host-side test
 // of the firmware loop run the very same code.
 #pragma once
 
@@ -9,10 +9,12 @@
 
 namespace snarc::fw::sim {
 
-/// Puts the simulated arm at rest at q0 (rad); encoder counts are relative to q0; duties 0.
-void set_initial_state(const std::array<double, 2>& q0);
+/// Puts the simulated arm at q0 (rad) with velocity qd0 (rad/s); encoder counts are relative
+/// to the count of q_zero (the home pose); duties 0.
+void set_initial_state(const std::array<double, 2>& q0, const std::array<double, 2>& qd0,
+                       const std::array<double, 2>& q_zero);
 
-/// Signed counts since set_initial_state: floor(q cpr / 2 pi) relative to q0.
+/// Signed counts since set_initial_state: floor(q cpr / 2 pi) relative to that of q_zero.
 void read_counts(std::int32_t* counts);
 
 /// Latches the duties (clamped to +/-4095) applied over the next advance().
@@ -26,5 +28,8 @@ std::array<double, 2> true_q();
 
 /// Plant integration failures (AnalyticPlant2::last_status() not Ok).
 std::uint32_t plant_errors();
+
+/// RK4 step of the simulated plant, s.
+double plant_step();
 
 }  // namespace snarc::fw::sim

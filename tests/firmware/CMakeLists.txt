@@ -6,9 +6,12 @@
 find_program(SNARC_ARM_GXX arm-none-eabi-g++)
 find_program(SNARC_QEMU_ARM qemu-system-arm)
 set(SNARC_FIRMWARE_IMAGE_DIR "" CACHE PATH
-    "Directory with prebuilt snarc_fw_bench.elf and snarc_fw_loop.elf (empty: build them here)")
+    "Directory with prebuilt snarc_fw_bench.elf, snarc_fw_loop.elf and snarc_fw_loop_fast.elf (empty: build them here)")
 
 set(fw_src ${PROJECT_SOURCE_DIR}/firmware)
+# Plant RK4 step inside the QEMU loop images and the host-side loop, s: 0.5 ms (the scenario: 0.1 ms;
+# 0.1 ms makes the QEMU runs 5x slower and the plant longer than the SysTick period).
+set(SNARC_FW_PIL_PLANT_STEP 5e-4 CACHE STRING "Plant RK4 step of the firmware loop under QEMU, s")
 set(fw_skip "")
 set(fw_image_dir "${SNARC_FIRMWARE_IMAGE_DIR}")
 if(NOT SNARC_QEMU_ARM)
@@ -17,18 +20,40 @@ elseif(NOT fw_image_dir AND NOT SNARC_ARM_GXX)
   set(fw_skip "arm-none-eabi-g++ is not installed")
 endif()
 
+# The firmware's scenario header, generated from the shipped scenario by a host tool that
+# builds the controller's parameters as the simulator does (firmware/tools/gen_fw_params).
+# The firmware images and the host-side loop below use this fresh copy; the test checks that
+# the checked-in copy (firmware/src/generated/fw_scenario.hpp) is identical.
+set(fw_scenario_yaml ${PROJECT_SOURCE_DIR}/scenarios/paper_scara.yaml)
+set(fw_scenario_dir ${CMAKE_CURRENT_BINARY_DIR}/fw_scenario)
+add_executable(gen_fw_params ${fw_src}/tools/gen_fw_params.cpp ${fw_src}/tools/fw_params_gen.cpp)
+target_link_libraries(gen_fw_params PRIVATE snarc::io snarc::sim)
+snarc_set_warnings(gen_fw_params)
+add_custom_command(
+  OUTPUT ${fw_scenario_dir}/fw_scenario.hpp
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${fw_scenario_dir}
+  COMMAND gen_fw_params ${fw_scenario_yaml} eq29 ${fw_scenario_dir}/fw_scenario.hpp scenarios/paper_scara.yaml
+  DEPENDS gen_fw_params ${fw_scenario_yaml}
+  COMMENT "Generating the firmware's scenario header from scenarios/paper_scara.yaml"
+  VERBATIM)
+add_custom_target(fw_scenario_header DEPENDS ${fw_scenario_dir}/fw_scenario.hpp)
+
 # Build the firmware as an external project with the toolchain file (host flags stay out).
 if(NOT fw_skip AND NOT fw_image_dir)
   include(ExternalProject)
   set(fw_image_dir ${CMAKE_BINARY_DIR}/firmware)
   ExternalProject_Add(snarc_firmware_images
+    DEPENDS fw_scenario_header
     SOURCE_DIR ${fw_src}
     BINARY_DIR ${fw_image_dir}
     CMAKE_ARGS -DCMAKE_TOOLCHAIN_FILE=${PROJECT_SOURCE_DIR}/cmake/arm-none-eabi.cmake
                -DCMAKE_BUILD_TYPE=Release
+               -DSNARC_FW_SCENARIO_DIR=${fw_scenario_dir}
+               -DSNARC_FW_PLANT_STEP=${SNARC_FW_PIL_PLANT_STEP}
     INSTALL_COMMAND ""
     BUILD_ALWAYS ON
-    BUILD_BYPRODUCTS ${fw_image_dir}/snarc_fw_bench.elf ${fw_image_dir}/snarc_fw_loop.elf)
+    BUILD_BYPRODUCTS ${fw_image_dir}/snarc_fw_bench.elf ${fw_image_dir}/snarc_fw_loop.elf
+                     ${fw_image_dir}/snarc_fw_loop_fast.elf)
 endif()
 
 # The host side: the firmware's control loop compiled for the host against the same
@@ -37,12 +62,15 @@ set(plant_src arm2.cpp friction.cpp dc_motor.cpp disturbance.cpp analytic_plant2
 list(TRANSFORM plant_src PREPEND ${PROJECT_SOURCE_DIR}/src/plant/)
 snarc_add_test(firmware_pil_test
   SOURCES firmware_pil_test.cpp host_board.cpp qemu_run.cpp
-          ${fw_src}/src/reference.cpp ${fw_src}/src/sim_world.cpp
+          ${fw_src}/src/reference.cpp ${fw_src}/src/sim_world.cpp ${fw_src}/tools/fw_params_gen.cpp
           $<$<NOT:$<TARGET_EXISTS:snarc::plant>>:${plant_src}>
-  LIBS snarc::core $<TARGET_NAME_IF_EXISTS:snarc::plant>)
-target_include_directories(firmware_pil_test PRIVATE ${fw_src}/src ${fw_src}/platform)
+  LIBS snarc::core snarc::io snarc::sim $<TARGET_NAME_IF_EXISTS:snarc::plant>)
+add_dependencies(firmware_pil_test fw_scenario_header)
+target_include_directories(firmware_pil_test PRIVATE ${fw_scenario_dir} ${fw_src}/src ${fw_src}/platform ${fw_src}/tools)
 target_compile_definitions(firmware_pil_test PRIVATE
-  SNARC_FW_SCALAR=float SNARC_FW_QEMU=0
+  SNARC_FW_SCALAR=float SNARC_FW_QEMU=0 SNARC_FW_PLANT_STEP=${SNARC_FW_PIL_PLANT_STEP}
+  SNARC_SCENARIO_YAML="${fw_scenario_yaml}"
+  SNARC_FW_CHECKED_IN_HEADER="${fw_src}/src/generated/fw_scenario.hpp"
   SNARC_FW_IMAGE_DIR="${fw_image_dir}"
   SNARC_QEMU_ARM="${SNARC_QEMU_ARM}"
   SNARC_FW_SKIP_REASON="${fw_skip}")

@@ -4,12 +4,21 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <memory>
+#include <sstream>
 #include <string>
 
 #include "control_loop.hpp"
+#include "fw_params_gen.hpp"
 #include "host_board.hpp"
 #include "qemu_run.hpp"
 #include "sim_world.hpp"
+#include "snarc/io/scenario_io.hpp"
+#include "snarc/sim/reference.hpp"
+#include "snarc/sim/simulator.hpp"
+#include "snarc/sim/snarc_builder.hpp"
 
 namespace snarc::fw {
 namespace {
@@ -33,19 +42,133 @@ double first(const std::map<std::string, std::string>& kv, const std::string& ke
   return index < v.size() ? v[index] : std::nan("");
 }
 
-// The host run of the loop image's configuration (ell = 32, 10 s, T_L = 2 s).
-ControlLoop<32> g_host_loop{Figure8{}, 10.0, 2.0};
+// The host runs of the loop images' configuration (ell = 32, 10 s, T_L = 2 s): exact and fast.
+ControlLoop<32, ExactController<32>> g_host_loop{Figure8{}, 10.0, 2.0};
+ControlLoop<32, FastController<32>> g_host_fast_loop{Figure8{}, 10.0, 2.0};
 void host_sample() { g_host_loop.on_sample(); }
+void host_fast_sample() { g_host_fast_loop.on_sample(); }
 
-const ControlLoop<32>& host_loop() {
-  static const bool done = [] {
-    if (!core::ok(g_host_loop.init())) return false;
-    sim::set_initial_state(g_host_loop.home());
-    board::start(hw::kSampleHz, host_sample);
-    return host_board::run(20000) == 10000;
-  }();
+// Runs `loop` on the host world once (the world is reset by set_initial_state).
+template <class Loop>
+bool run_on_host(Loop& loop, board::SampleHandler handler) {
+  if (!core::ok(loop.init())) return false;
+  sim::set_initial_state(loop.initial_position(), {scenario::kInitialQd[0], scenario::kInitialQd[1]}, loop.home());
+  board::start(hw::kSampleHz, handler);
+  return host_board::run(20000) == 10000 && sim::plant_errors() == 0;
+}
+
+const ControlLoop<32, ExactController<32>>& host_loop() {
+  static const bool done = run_on_host(g_host_loop, host_sample);
   EXPECT_TRUE(done);
   return g_host_loop;
+}
+
+const ControlLoop<32, FastController<32>>& host_fast_loop() {
+  static const bool done = run_on_host(g_host_fast_loop, host_fast_sample);
+  EXPECT_TRUE(done);
+  return g_host_fast_loop;
+}
+
+// ---- The firmware against the host simulator (issue 4) ---------------------------------------
+
+// The shipped scenario as the simulator runs it for the comparison: 10 s, T_L = 2 s.
+snarc::sim::Scenario paper_scenario() {
+  return snarc::io::load_scenario(SNARC_SCENARIO_YAML, {"timing.duration=10", "timing.final_window=2"});
+}
+
+std::size_t controller_index(const snarc::sim::Scenario& s, const std::string& name) {
+  for (std::size_t i = 0; i < s.controllers.size(); ++i)
+    if (s.controllers[i].name == name) return i;
+  return s.controllers.size();
+}
+
+// The host simulation (double, plant step of the scenario, 0.1 ms) of controller eq29.
+const snarc::sim::RunResult& host_sim() {
+  static const snarc::sim::RunResult r = [] {
+    const auto s = paper_scenario();
+    snarc::sim::RunOptions opt;
+    opt.record_series = false;
+    return snarc::sim::simulate(s, controller_index(s, scenario::kController), opt);
+  }();
+  return r;
+}
+
+// Tolerance of the firmware's indices against the host simulation (docs/embedded.md,
+// "Firmware against the simulator"): relative on rms(e), rms(u) and e_M, plus an absolute
+// floor of a few encoder counts (2 pi / 200000 = 31.4 urad per count) on the error indices.
+constexpr double kSimRelTol = 0.02;
+constexpr double kSimAbsTolRad = 1e-4;
+
+struct IndexSet {
+  double v[2][4];  // [joint][rms_e, rms_u, e_M, e_f]
+};
+
+IndexSet of(const Indices<kN>& ix) {
+  IndexSet o{};
+  for (std::size_t j = 0; j < 2; ++j) {
+    o.v[j][0] = ix.rms_e(j);
+    o.v[j][1] = ix.rms_u(j);
+    o.v[j][2] = ix.e_max(j);
+    o.v[j][3] = ix.e_final(j);
+  }
+  return o;
+}
+
+IndexSet of(const snarc::sim::RunResult& r) {
+  IndexSet o{};
+  for (std::size_t j = 0; j < 2; ++j) {
+    o.v[j][0] = r.joints[j].rms_e;
+    o.v[j][1] = r.joints[j].rms_u;
+    o.v[j][2] = r.joints[j].e_M;
+    o.v[j][3] = r.joints[j].e_f;
+  }
+  return o;
+}
+
+IndexSet of_qemu(const std::map<std::string, std::string>& kv) {
+  IndexSet o{};
+  const char* keys[4] = {"loop.rms_e_rad", "loop.rms_u_V", "loop.e_M_rad", "loop.e_f_rad"};
+  for (std::size_t j = 0; j < 2; ++j)
+    for (int k = 0; k < 4; ++k) o.v[j][k] = first(kv, keys[k], j);
+  return o;
+}
+
+// Prints the two sets and their differences, and checks the tolerance.
+void expect_near_sim(const IndexSet& fw, const IndexSet& sim, const std::string& what) {
+  const char* names[4] = {"rms_e", "rms_u", "e_M", "e_f"};
+  for (std::size_t j = 0; j < 2; ++j)
+    for (int k = 0; k < 4; ++k) {
+      const double a = fw.v[j][k], b = sim.v[j][k];
+      const bool err = k != 1;
+      const double tol = k == 3 ? kSimAbsTolRad + kSimRelTol * std::fabs(b)
+                                : kSimRelTol * std::fabs(b) + (err ? kSimAbsTolRad : 0.0);
+      std::printf("%s joint %zu %-5s fw %.9f sim %.9f diff %+.3e (%+.3f %%)\n", what.c_str(), j + 1, names[k], a, b,
+                  a - b, b != 0 ? 100.0 * (a - b) / b : 0.0);
+      EXPECT_NEAR(a, b, tol) << what << " " << names[k] << " joint " << j + 1;
+    }
+}
+
+// Instruction goals of issue 4 for the fast step (N = 2): 10 % and 20 % of the 84,000-cycle
+// budget of a 1 kHz loop. Both are reached in snarc_fw_bench (docs/embedded.md).
+constexpr double kFastGoalL32 = 8400, kFastGoalL64 = 16800;
+
+// Relative tolerance of the fast loop's indices against the exact loop's (docs/embedded.md):
+// the fast step differs from the exact float step by ~1e-5 V, the indices by < 1e-5 relative.
+constexpr double kFastVsExactIndexTolerance = 1e-3;
+
+// The fast loop on the host: the same indices as the exact loop, to kFastVsExactIndexTolerance.
+TEST(FirmwareHostLoop, FastLoopMatchesExactLoop) {
+  const auto& ex = host_loop().indices();
+  const auto& fa = host_fast_loop().indices();
+  EXPECT_EQ(host_fast_loop().rejected(), 0u);
+  EXPECT_EQ(host_fast_loop().controller().gain_clip_count(), 0u);
+  for (std::size_t j = 0; j < 2; ++j) {
+    const double e[4] = {ex.rms_e(j), ex.rms_u(j), ex.e_max(j), ex.e_final(j)};
+    const double f[4] = {fa.rms_e(j), fa.rms_u(j), fa.e_max(j), fa.e_final(j)};
+    // rms values relative; the maxima (e_M, e_f) also within 2 encoder counts (63 urad).
+    for (int k = 0; k < 4; ++k)
+      EXPECT_NEAR(f[k], e[k], kFastVsExactIndexTolerance * std::fabs(e[k]) + (k >= 2 ? 6.3e-5 : 0.0)) << k << " joint " << j;
+  }
 }
 
 // The loop tracks on the host: finite indices, no rejected sample, no plant failure.
@@ -82,6 +205,11 @@ TEST(FirmwareQemu, BenchCalibratesAndMeasures) {
   EXPECT_GT(s32, s16);
   EXPECT_GT(s64, s32);
   EXPECT_NEAR(first(kv, "rbf.l64") / first(kv, "rbf.l32"), 2.0, 0.2);
+  // The fast variant meets issue 4's goals (mean and max over 256 steps along the reference).
+  for (const char* key : {"fast.step.l16", "fast.step.l32", "fast.step.l64"}) EXPECT_GT(first(kv, key), 1000.0) << key;
+  EXPECT_LE(first(kv, "fast.step.l32", 1), kFastGoalL32) << r.output;
+  EXPECT_LE(first(kv, "fast.step.l64", 1), kFastGoalL64) << r.output;
+  EXPECT_LT(first(kv, "fast.step.l32"), first(kv, "step.l32") / 10.0);
 }
 
 // The closed loop on the emulated M3 (float, soft-float libm) reproduces the host run.
@@ -104,6 +232,109 @@ TEST(FirmwareQemu, LoopMatchesHostRun) {
       EXPECT_NEAR(mcu, host[k], 1e-3 * std::fabs(host[k]) + 2e-6) << keys[k] << " joint " << j;
     }
   }
+  expect_near_sim(of_qemu(kv), of(host_sim()), "qemu-exact");
+}
+
+// The fast loop image: same checks against the host's fast run (0.1 %), and its step cost.
+// In the loop W_hat sits on its bound, so each step also projects both rows (a float sqrt and
+// an O(ell) rescale): the loop's mean step is above the bench's 7,840 (docs/embedded.md).
+TEST(FirmwareQemu, FastLoopMatchesHostRun) {
+  SNARC_SKIP_WITHOUT_TOOLS();
+  const auto r = test::run_qemu(SNARC_QEMU_ARM, image("snarc_fw_loop_fast.elf"), "shift=10,sleep=off");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto kv = test::parse_lines(r.output);
+  EXPECT_EQ(first(kv, "loop.samples"), 10000.0);
+  EXPECT_EQ(first(kv, "loop.rejected"), 0.0);
+  EXPECT_EQ(first(kv, "loop.overruns"), 0.0);
+  EXPECT_LE(first(kv, "loop.step_instructions"), 11000.0) << r.output;      // measured 7,688 (eq29)
+  EXPECT_LE(first(kv, "loop.step_instructions", 1), 12000.0) << r.output;   // measured 8,907
+  const auto& ix = host_fast_loop().indices();
+  for (std::size_t j = 0; j < 2; ++j) {
+    const double host[4] = {ix.rms_e(j), ix.rms_u(j), ix.e_max(j), ix.e_final(j)};
+    const char* keys[4] = {"loop.rms_e_rad", "loop.rms_u_V", "loop.e_M_rad", "loop.e_f_rad"};
+    for (int k = 0; k < 4; ++k) {
+      const double mcu = first(kv, keys[k], j);
+      EXPECT_NEAR(mcu, host[k], 1e-3 * std::fabs(host[k]) + 2e-6) << keys[k] << " joint " << j;
+    }
+  }
+  expect_near_sim(of_qemu(kv), of(host_sim()), "qemu-fast");
+}
+
+
+// The checked-in header is what the generator gives for the shipped scenario (drift check).
+TEST(FirmwareParams, CheckedInHeaderMatchesScenario) {
+  const std::string fresh =
+      gen::scenario_header(snarc::io::load_scenario(SNARC_SCENARIO_YAML), "eq29", "scenarios/paper_scara.yaml");
+  std::ifstream in(SNARC_FW_CHECKED_IN_HEADER, std::ios::binary);
+  std::ostringstream have;
+  have << in.rdbuf();
+  EXPECT_TRUE(have.str() == fresh)
+      << SNARC_FW_CHECKED_IN_HEADER << " is out of date with scenarios/paper_scara.yaml; regenerate it with\n"
+      << "  <build>/tests/firmware/gen_fw_params scenarios/paper_scara.yaml eq29 "
+         "firmware/src/generated/fw_scenario.hpp scenarios/paper_scara.yaml";
+}
+
+// The firmware's parameters (float) are the host builder's (double) rounded to float.
+TEST(FirmwareParams, EqualHostBuilderInFloat) {
+  const auto s = paper_scenario();
+  const auto& cs = s.controllers.at(controller_index(s, "eq29"));
+  std::string err;
+  const snarc::sim::ReferenceFn<2> ref(s.trajectory, s.plant.arm, err);
+  ASSERT_TRUE(err.empty()) << err;
+  auto hp = std::make_unique<core::ControllerParams<double, 2, 32>>();
+  const std::vector<double> limit{24.0, 24.0};
+  const std::string built = snarc::sim::build_snarc_params<2, 32>(cs.snarc, ref, limit, *hp);
+  ASSERT_EQ(built, "");
+  core::ControllerParams<float, 2, 32> fp{};
+  ASSERT_TRUE(core::ok(make_params<32>(Figure8{}, fp)));
+  auto same = [](float f, double d) { return f == static_cast<float>(d); };
+  EXPECT_EQ(fp.network.count, hp->network.count);
+  for (std::size_t k = 0; k < 32; ++k) {
+    EXPECT_TRUE(same(fp.network.width[k], hp->network.width[k])) << k;
+    for (std::size_t j = 0; j < 6; ++j) EXPECT_TRUE(same(fp.network.centre[k][j], hp->network.centre[k][j])) << k << "," << j;
+  }
+  for (std::size_t j = 0; j < 6; ++j) {
+    EXPECT_TRUE(same(fp.network.gain[j], hp->network.gain[j])) << j;
+    EXPECT_TRUE(same(fp.network.offset[j], hp->network.offset[j])) << j;
+  }
+  EXPECT_TRUE(same(fp.sigma_sup, hp->sigma_sup));
+  EXPECT_TRUE(same(fp.sigma_sup1, hp->sigma_sup1));
+  for (std::size_t i = 0; i < 2; ++i) {
+    EXPECT_TRUE(same(fp.Lambda[i], hp->Lambda[i]));
+    EXPECT_TRUE(same(fp.Gamma_W[i], hp->Gamma_W[i]));
+    EXPECT_TRUE(same(fp.weight_set.bound[i], hp->weight_set.bound[i]));
+    EXPECT_TRUE(same(fp.error_sat[i].M, hp->error_sat[i].M) && same(fp.error_sat[i].L, hp->error_sat[i].L));
+    EXPECT_TRUE(same(fp.control_sat[i].M, hp->control_sat[i].M) && same(fp.control_sat[i].L, hp->control_sat[i].L));
+    for (std::size_t j = 0; j < 2; ++j) EXPECT_TRUE(same(fp.K1[i][j], hp->K1[i][j]));
+  }
+  EXPECT_TRUE(same(fp.kd, hp->kd));
+  EXPECT_TRUE(same(fp.gamma_alpha, hp->gamma_alpha));
+  EXPECT_TRUE(same(fp.gamma_d.gamma0, hp->gamma_d.gamma0));
+  EXPECT_TRUE(same(fp.alpha_bar, hp->alpha_bar));
+  EXPECT_EQ(fp.weight_set.kind, hp->weight_set.kind);
+  // The path is the scenario's.
+  const auto pp = Figure8{}.params;
+  EXPECT_EQ(pp.cx, s.trajectory.infinity.cx);
+  EXPECT_EQ(pp.a, s.trajectory.infinity.a);
+  EXPECT_EQ(pp.omega, s.trajectory.infinity.omega);
+  EXPECT_EQ(pp.l1, s.plant.arm.l1);
+  EXPECT_EQ(pp.l2, s.plant.arm.l2);
+}
+
+// The host simulation itself: completes, certified, no rejected sample.
+TEST(FirmwareVsSimulator, HostSimulationRuns) {
+  const auto& r = host_sim();
+  ASSERT_TRUE(r.completed) << r.error;
+  EXPECT_TRUE(r.certified);
+  EXPECT_EQ(r.rejected_samples, 0u);
+  ASSERT_EQ(r.joints.size(), 2u);
+}
+
+// The firmware loop compiled for the host (float, exact and fast) against the simulator.
+TEST(FirmwareVsSimulator, HostLoopMatchesSimulation) {
+  const auto sim = of(host_sim());
+  expect_near_sim(of(host_loop().indices()), sim, "host-exact");
+  expect_near_sim(of(host_fast_loop().indices()), sim, "host-fast");
 }
 
 }  // namespace

@@ -27,6 +27,12 @@ void stop() {
 }
 void read_encoder_counts(std::int32_t* counts) { sim::read_counts(counts); }
 void write_pwm_duty(const std::int16_t* duty) { sim::write_duty(duty); }
+bool read_true_positions(double* q) {
+  const auto t = sim::true_q();
+  q[0] = t[0];
+  q[1] = t[1];
+  return true;
+}
 
 }  // namespace board
 
