@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <string>
 
@@ -55,6 +56,9 @@ TEST(PaperScenario, LongRunStaysBoundedAndInsideTheSets) {
   EXPECT_EQ(r.clamp_count, 0u);
   EXPECT_EQ(r.rejected_samples, 0u);
   const auto& spec = s.controllers[k].snarc;
+  std::printf("long run %.0f s: e_f %.4g %.4g rad, e_M %.4g %.4g rad, max ||W_i|| %.4g %.4g, max alpha %.4g, "
+              "u_peak %.4g %.4g V\n", duration, r.joints[0].e_f, r.joints[1].e_f, r.joints[0].e_M, r.joints[1].e_M,
+              r.w_norm_max[0], r.w_norm_max[1], r.alpha_max, r.joints[0].u_peak_cmd, r.joints[1].u_peak_cmd);
   EXPECT_LE(r.alpha_max, spec.alpha_bar);
   for (std::size_t j = 0; j < 2; ++j) {
     // Box set: every |W_ik| <= w_bar_i, so ||W_i|| <= w_bar_i sqrt(l).
