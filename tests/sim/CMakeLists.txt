@@ -1,3 +1,6 @@
 snarc_add_test(test_sim_indices SOURCES test_indices.cpp LIBS snarc::sim)
 snarc_add_test(test_sim_closed_loop SOURCES test_closed_loop.cpp LIBS snarc::sim)
 snarc_add_test(test_sim_montecarlo SOURCES test_montecarlo.cpp LIBS snarc::sim)
+if(TARGET snarc::mujoco)
+  snarc_add_test(test_sim_mujoco_closed_loop SOURCES test_mujoco_closed_loop.cpp LIBS snarc::sim)
+endif()
