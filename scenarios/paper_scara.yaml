@@ -65,9 +65,9 @@ controllers:
     gamma_d: 150            # paper
     nu: 0.2785              # paper (Lemma 2)
     network:
-      count: 32             # assumption: l is not given; docs/tuning.md shows 16..128
+      count: 32             # assumption: l is not given; docs/tuning.md shows 8..128
       placement: arc_length # assumption: centres along x_d(t) at equal arc length over one period
-      width: 0.5            # tuned: width in scaled input coordinates (docs/tuning.md: 0.5 beats 0.3, 0.7, 1.0)
+      width: 0.5            # tuned: width in scaled input coordinates (docs/tuning.md: a trade-off, 0.4 is better on joint 1, worse on joint 2)
       scaling: auto         # assumption: each input scaled by the half-range of x_d
     projection:
       kind: box             # |W_ik| <= w_bar_i: the bound uses sup ||sigma||_1, tighter than the row ball here

@@ -190,7 +190,9 @@ std::string scenario_header(const sim::Scenario& s, const std::string& controlle
   o << "  p.arm_params.g = " << num(a.g) << ";\n";
   for (std::size_t i = 0; i < kN; ++i) {
     const auto& j = s.plant.joints[i];
-    const std::string ix = "[" + std::to_string(i) + "]";
+    // (Built with append: GCC 12 gives a false -Wrestrict on "[" + std::string, bug 105329.)
+    std::string ix("[");
+    ix.append(std::to_string(i)).append("]");
     o << "  p.D" << ix << " = " << num(j.damping) << ";\n";
     const auto& f = j.friction;
     o << "  p.friction" << ix << ".model = " << friction_model(f.model) << ";\n";
