@@ -33,6 +33,9 @@ set(SNARC_FW_SCENARIO_DIR ${CMAKE_CURRENT_SOURCE_DIR}/src/generated CACHE PATH
 # RK4 step of the plant simulated inside the QEMU loop images, s (the scenario's is 1e-4; 5e-4
 # keeps the emulation fast and the plant inside one SysTick period, see docs/embedded.md).
 set(SNARC_FW_PLANT_STEP 5e-4 CACHE STRING "Plant RK4 step in the QEMU loop images, s")
+# Network size of the QEMU loop images. 32 is the scenario's own (the PIL test compares with
+# its host run at 32); 16 or 64 run the generator's re-designed networks, for timing only.
+set(SNARC_FW_LOOP_ELL 32 CACHE STRING "Network size of snarc_fw_loop / snarc_fw_loop_fast (16, 32 or 64)")
 
 # Strict warnings for every firmware target.
 add_library(fw_options INTERFACE)
@@ -64,11 +67,11 @@ set(FW_LOOP src/main_loop.cpp src/instr_count.cpp src/reference.cpp)
 # Processor-in-the-loop image: controller in the SysTick interrupt against the in-image plant.
 snarc_fw_image(snarc_fw_loop LDSCRIPT platform/mps2_an385.ld
   SOURCES ${FW_QEMU} ${FW_LOOP} ${FW_PLANT} src/sim_world.cpp src/board_qemu_sim.cpp
-  DEFINES SNARC_FW_QEMU=1 SNARC_FW_ELL=32 SNARC_FW_PLANT_STEP=${SNARC_FW_PLANT_STEP})
+  DEFINES SNARC_FW_QEMU=1 SNARC_FW_ELL=${SNARC_FW_LOOP_ELL} SNARC_FW_PLANT_STEP=${SNARC_FW_PLANT_STEP})
 # The same loop with the fast variant (include/snarc/core/fast) instead of the exact float step.
 snarc_fw_image(snarc_fw_loop_fast LDSCRIPT platform/mps2_an385.ld
   SOURCES ${FW_QEMU} ${FW_LOOP} ${FW_PLANT} src/sim_world.cpp src/board_qemu_sim.cpp
-  DEFINES SNARC_FW_QEMU=1 SNARC_FW_ELL=32 SNARC_FW_FAST=1 SNARC_FW_PLANT_STEP=${SNARC_FW_PLANT_STEP})
+  DEFINES SNARC_FW_QEMU=1 SNARC_FW_ELL=${SNARC_FW_LOOP_ELL} SNARC_FW_FAST=1 SNARC_FW_PLANT_STEP=${SNARC_FW_PLANT_STEP})
 
 # Arduino Due images, one per network size: compile-only here, and the footprint per ell.
 foreach(ell ${SNARC_FW_ELL_LIST})

@@ -27,10 +27,12 @@ static_assert(hw::kSamplePeriod == scenario::kSamplePeriod, "sample period diffe
 struct CountStats {
   std::uint64_t sum = 0;
   std::uint32_t max = 0;
+  std::uint32_t min = 0xFFFFFFFFu;
   std::uint32_t n = 0;
   void add(std::uint32_t v) {
     sum += v;
     max = v > max ? v : max;
+    min = v < min ? v : min;
     ++n;
   }
   double mean() const { return n ? static_cast<double>(sum) / n : 0.0; }
@@ -90,6 +92,8 @@ class ControlLoop {
     core::Status st = core::Status::Ok;
     auto do_step = [&] { st = ctrl_.step(static_cast<Scalar>(t), static_cast<Scalar>(hw::kSamplePeriod), q, r.q, r.qd, r.qdd, u); };
     step_instr_.add(icount::measure_instructions(do_step));
+    // The fast variant evaluates only the neurons with sigma >= 2^-31; its step cost follows.
+    if constexpr (requires { ctrl_.active_count(); }) active_.add(static_cast<std::uint32_t>(ctrl_.active_count()));
     if (!core::ok(st) || !ref_ok) ++rejected_;
     // Command: volts to signed duty, rounded and clamped.
     std::int16_t duty[kN];
@@ -116,6 +120,8 @@ class ControlLoop {
   const Indices<kN>& indices() const { return indices_; }
   const CountStats& step_instructions() const { return step_instr_; }
   const CountStats& reference_instructions() const { return ref_instr_; }
+  /// Neurons evaluated per step (fast variant only; empty for the exact controller).
+  const CountStats& active_neurons() const { return active_; }
   std::uint32_t rejected() const { return rejected_; }
   const C& controller() const { return ctrl_; }
 
@@ -130,7 +136,7 @@ class ControlLoop {
   std::uint32_t k_ = 0;
   std::uint32_t rejected_ = 0;
   volatile bool done_ = false;
-  CountStats step_instr_{}, ref_instr_{};
+  CountStats step_instr_{}, ref_instr_{}, active_{};
 };
 
 }  // namespace snarc::fw

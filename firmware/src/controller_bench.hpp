@@ -44,8 +44,10 @@ bool run_and_report(C& ctrl, core::ControllerParams<Scalar, kN, L>& params, cons
     // The RBF layer alone (exact: one expf per centre; fast: the fixed-point layer).
     std::uint32_t m = 0;
     if constexpr (kExact) {
-      core::Vec<Scalar, L> sigma{};
-      auto rbf = [&] { params.network.evaluate(core::RbfNetwork<Scalar, kN, L>::input(r.q, r.qd, r.qdd), sigma); };
+      // As Controller::step evaluates it: 1 / lambda_k^2 precomputed (at reset), not timed.
+      core::Vec<Scalar, L> sigma{}, inv_w2{};
+      params.network.inverse_widths_squared(inv_w2);
+      auto rbf = [&] { params.network.evaluate(core::RbfNetwork<Scalar, kN, L>::input(r.q, r.qd, r.qdd), inv_w2, sigma); };
       m = icount::measure_instructions(rbf);
     } else {
       std::uint16_t idx[L];

@@ -63,6 +63,11 @@ extern "C" int app_main() {
   const auto& rf = g_loop.reference_instructions();
   Line{}.str("loop.step_instructions: mean ").fixed(st.mean(), 1).str(" max ").num(st.max).emit();
   Line{}.str("loop.reference_instructions: mean ").fixed(rf.mean(), 1).str(" max ").num(rf.max).emit();
+#if SNARC_FW_FAST
+  const auto& an = g_loop.active_neurons();
+  Line{}.str("loop.active_neurons: mean ").fixed(an.mean(), 1).str(" min ").num(an.min).str(" max ").num(an.max)
+      .str(" of ").num(SNARC_FW_ELL).emit();
+#endif
   Line{}.str("loop.rejected: ").num(g_loop.rejected()).emit();
   bool ok = g_loop.rejected() == 0;
 #if SNARC_FW_QEMU

@@ -149,7 +149,9 @@ void expect_near_sim(const IndexSet& fw, const IndexSet& sim, const std::string&
 }
 
 // Instruction goals of issue 4 for the fast step (N = 2): 10 % and 20 % of the 84,000-cycle
-// budget of a 1 kHz loop. Both are reached in snarc_fw_bench (docs/embedded.md).
+// budget of a 1 kHz loop. Both are reached in snarc_fw_bench (mean and max over its 256 steps,
+// the first 0.256 s of the path). In the 10 s closed loop (ell = 32) the mean meets the goal, the
+// max (all 32 neurons above 2^-31) does not: 8,907 (docs/embedded.md).
 constexpr double kFastGoalL32 = 8400, kFastGoalL64 = 16800;
 
 // Relative tolerance of the fast loop's indices against the exact loop's (docs/embedded.md):
@@ -236,8 +238,9 @@ TEST(FirmwareQemu, LoopMatchesHostRun) {
 }
 
 // The fast loop image: same checks against the host's fast run (0.1 %), and its step cost.
-// In the loop W_hat sits on its bound, so each step also projects both rows (a float sqrt and
-// an O(ell) rescale): the loop's mean step is above the bench's 7,840 (docs/embedded.md).
+// The box set clamps W_hat entrywise (no sqrt, no rescale); the step cost follows the number
+// of neurons evaluated along the whole path (14 to 32, mean 22.5; the bench's arc has 21.2):
+// about 4,800 + 128 per neuron. Instruction counts are deterministic.
 TEST(FirmwareQemu, FastLoopMatchesHostRun) {
   SNARC_SKIP_WITHOUT_TOOLS();
   const auto r = test::run_qemu(SNARC_QEMU_ARM, image("snarc_fw_loop_fast.elf"), "shift=10,sleep=off");
@@ -246,8 +249,14 @@ TEST(FirmwareQemu, FastLoopMatchesHostRun) {
   EXPECT_EQ(first(kv, "loop.samples"), 10000.0);
   EXPECT_EQ(first(kv, "loop.rejected"), 0.0);
   EXPECT_EQ(first(kv, "loop.overruns"), 0.0);
-  EXPECT_LE(first(kv, "loop.step_instructions"), 11000.0) << r.output;      // measured 7,688 (eq29)
-  EXPECT_LE(first(kv, "loop.step_instructions", 1), 12000.0) << r.output;   // measured 8,907
+  EXPECT_LE(first(kv, "loop.step_instructions"), kFastGoalL32) << r.output;  // goal; measured 7,688 (eq29)
+  // The max misses the goal (all 32 neurons evaluated); bound at the measured 8,907 plus < 1 %.
+  EXPECT_LE(first(kv, "loop.step_instructions", 1), 9000.0) << r.output;
+  // Neurons evaluated ("mean m min a max b of 32"): the same as in the host's fast run.
+  const auto& an = host_fast_loop().active_neurons();
+  EXPECT_NEAR(first(kv, "loop.active_neurons"), an.mean(), 0.05) << r.output;
+  EXPECT_EQ(first(kv, "loop.active_neurons", 1), an.min) << r.output;
+  EXPECT_EQ(first(kv, "loop.active_neurons", 2), an.max) << r.output;
   const auto& ix = host_fast_loop().indices();
   for (std::size_t j = 0; j < 2; ++j) {
     const double host[4] = {ix.rms_e(j), ix.rms_u(j), ix.e_max(j), ix.e_final(j)};
