@@ -20,7 +20,8 @@ std::string num(double x) { return number_text(x); }
 // Double-quoted YAML string with escapes.
 std::string quote(const std::string& s) {
   std::string o = "\"";
-  for (unsigned char c : s) {
+  for (const char ch : s) {
+    const auto c = static_cast<unsigned char>(ch);
     if (c == '"' || c == '\\') {
       o += '\\';
       o += static_cast<char>(c);
@@ -42,7 +43,10 @@ std::string quote(const std::string& s) {
 // A name as a plain scalar when that reads back as the same string, else quoted.
 std::string name_text(const std::string& s) {
   bool plain = !s.empty() && (std::isalpha(static_cast<unsigned char>(s[0])) || s[0] == '_');
-  for (unsigned char c : s) plain = plain && (std::isalnum(c) || c == '_' || c == '-' || c == '.');
+  for (const char ch : s) {
+    const auto c = static_cast<unsigned char>(ch);
+    plain = plain && (std::isalnum(c) || c == '_' || c == '-' || c == '.');
+  }
   for (const char* word : {"true", "false", "yes", "no", "on", "off", "null", "True", "False", "Yes", "No", "On", "Off", "Null", "TRUE", "FALSE", "NULL", "YES", "NO", "ON", "OFF", "y", "n", "Y", "N"})
     plain = plain && s != word;
   return plain ? s : quote(s);
