@@ -12,6 +12,11 @@ namespace {
 std::atomic<long> g_allocations{0};
 }
 
+// GCC 12 reports free() in the replaced operator delete as mismatched; it is not: the
+// replaced operator new allocates with malloc.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+#endif
 // Global replacements that count every allocation made through operator new.
 void* operator new(std::size_t n) {
   ++g_allocations;

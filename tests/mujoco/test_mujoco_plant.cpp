@@ -20,6 +20,11 @@
 // Count C++ heap allocations so a test can check that advance() makes none.
 namespace {
 std::atomic<long> g_allocs{0};
+// GCC 12 reports free() in the replaced operator delete as mismatched; it is not: the
+// replaced operator new allocates with malloc.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+#endif
 }  // namespace
 void* operator new(std::size_t n) {
   g_allocs.fetch_add(1, std::memory_order_relaxed);
