@@ -17,22 +17,7 @@
 #include "snarc/plant/arm2.hpp"
 #include "snarc/plant/rng.hpp"
 
-// Count C++ heap allocations so a test can check that advance() makes none.
-namespace {
-std::atomic<long> g_allocs{0};
-// GCC 12 reports free() in the replaced operator delete as mismatched; it is not: the
-// replaced operator new allocates with malloc.
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-#endif
-}  // namespace
-void* operator new(std::size_t n) {
-  g_allocs.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+#include "alloc_counter.hpp"
 
 namespace sm = snarc::mujoco;
 namespace sp = snarc::plant;
@@ -398,14 +383,14 @@ TEST(MujocoPlant, AdvanceDoesNotAllocate) {
     sm::MujocoPlant<2> mj(scara_params(a, kModels + "/scara2.xml", stepping));
     mj.reset({0.1, 0.2}, {0.0, 0.0});
     sp::Vec<2> u{};
-    const long before = g_allocs.load();
+    const long before = snarc::test::allocation_count().load();
     for (int k = 0; k < 100; ++k) {
       u = test_voltage(k * 1e-3);
       mj.advance(k * 1e-3, 1e-3, u);
     }
     sp::Vec<2> v{};
     mj.inverse_dynamics_voltage(mj.q(), mj.qd(), {1.0, 1.0}, v);
-    EXPECT_EQ(g_allocs.load() - before, 0);
+    EXPECT_EQ(snarc::test::allocation_count().load() - before, 0);
   }
 }
 
