@@ -37,13 +37,17 @@ set(SNARC_FW_PLANT_STEP 5e-4 CACHE STRING "Plant RK4 step in the QEMU loop image
 # its host run at 32); 16 or 64 run the generator's re-designed networks, for timing only.
 set(SNARC_FW_LOOP_ELL 32 CACHE STRING "Network size of snarc_fw_loop / snarc_fw_loop_fast (16, 32 or 64)")
 
+# Reference of the loop images: the tabulated one (ON) or the double IK in every sample (OFF).
+option(SNARC_FW_REF_TABLE "Loop images sample the tabulated reference (firmware/src/reference_table.hpp)" ON)
+
 # Strict warnings for every firmware target.
 add_library(fw_options INTERFACE)
 target_compile_options(fw_options INTERFACE
   -Wall -Wextra -Wpedantic -Wconversion -Wshadow -Wdouble-promotion
   $<$<COMPILE_LANGUAGE:CXX>:-Wold-style-cast -Wnon-virtual-dtor>)
 target_include_directories(fw_options INTERFACE ${SNARC_FW_SCENARIO_DIR} ${SNARC_ROOT}/include platform src)
-target_compile_definitions(fw_options INTERFACE SNARC_FW_SCALAR=${SNARC_FW_SCALAR})
+target_compile_definitions(fw_options INTERFACE SNARC_FW_SCALAR=${SNARC_FW_SCALAR}
+  SNARC_FW_REF_TABLE=$<BOOL:${SNARC_FW_REF_TABLE}>)
 
 include(cmake/FirmwareTargets.cmake)
 

@@ -9,6 +9,11 @@ target_link_libraries(fuzz_step PRIVATE snarc::core)
 target_compile_options(fuzz_step PRIVATE ${SNARC_FUZZ_FLAGS})
 target_link_options(fuzz_step PRIVATE ${SNARC_FUZZ_FLAGS})
 
+add_executable(fuzz_fast_step fuzz_fast_step.cpp)
+target_link_libraries(fuzz_fast_step PRIVATE snarc::core)
+target_compile_options(fuzz_fast_step PRIVATE ${SNARC_FUZZ_FLAGS})
+target_link_options(fuzz_fast_step PRIVATE ${SNARC_FUZZ_FLAGS})
+
 if(TARGET snarc::io)
   add_executable(fuzz_scenario fuzz_scenario.cpp)
   target_link_libraries(fuzz_scenario PRIVATE snarc::io)

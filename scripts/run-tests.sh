@@ -24,9 +24,10 @@ if [ "${SNARC_SKIP_FUZZ:-0}" != "1" ]; then
   cmake -S . -B build/fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
     -DSNARC_BUILD_FUZZERS=ON -DSNARC_BUILD_TESTS=OFF -DSNARC_SRC_AREAS="plant;mujoco;sim;report;io" \
     -DPython3_EXECUTABLE=/usr/bin/python3 > build/fuzz-configure.log
-  cmake --build build/fuzz -j2 --target fuzz_step fuzz_scenario
-  mkdir -p build/fuzz/corpus/step build/fuzz/corpus/scenario
+  cmake --build build/fuzz -j2 --target fuzz_step fuzz_fast_step fuzz_scenario
+  mkdir -p build/fuzz/corpus/step build/fuzz/corpus/fast_step build/fuzz/corpus/scenario
   build/fuzz/fuzz/fuzz_step -max_total_time="${SNARC_FUZZ_SECONDS:-30}" -print_final_stats=1 build/fuzz/corpus/step 2>&1 | tail -4
+  build/fuzz/fuzz/fuzz_fast_step -max_total_time="${SNARC_FUZZ_SECONDS:-30}" -print_final_stats=1 build/fuzz/corpus/fast_step 2>&1 | tail -4
   build/fuzz/fuzz/fuzz_scenario -max_total_time="${SNARC_FUZZ_SECONDS:-30}" -print_final_stats=1 -max_len=8192 \
     build/fuzz/corpus/scenario scenarios tests/io/bad_scenarios 2>&1 | tail -4
 fi

@@ -1,6 +1,8 @@
 // The sampled control loop: encoder counts -> q, reference, controller step, PWM duty, and
 // the paper's indices. `on_sample` runs in the sample interrupt; it times the controller step
-// and the reference with the instruction counter (meaningful under QEMU -icount only).
+// and the reference with the instruction counter (meaningful under QEMU -icount only). The
+// reference is the tabulated one (reference_table.hpp) unless built with SNARC_FW_REF_TABLE=0,
+// which evaluates the double reference (IK and Jacobians) in every sample.
 #pragma once
 
 #include <cmath>
@@ -12,8 +14,18 @@
 #include "hw_config.hpp"
 #include "indices.hpp"
 #include "instr_count.hpp"
+#include "reference_table.hpp"
+
+#ifndef SNARC_FW_REF_TABLE
+#define SNARC_FW_REF_TABLE 1
+#endif
 
 namespace snarc::fw {
+
+/// True: the loop samples the tabulated reference; false: the double reference.
+inline constexpr bool kUseReferenceTable = SNARC_FW_REF_TABLE != 0;
+/// Pieces of the tabulated reference per period (12 KB of float coefficients for N = 2).
+inline constexpr std::size_t kReferenceKnots = 256;
 
 // The firmware's hardware constants must be the scenario's (generated/fw_scenario.hpp).
 static_assert(hw::kCountsPerRev == scenario::kCountsPerRev[0] && hw::kCountsPerRev == scenario::kCountsPerRev[1],
@@ -55,6 +67,7 @@ class ControlLoop {
     core::ControllerParams<Scalar, kN, L> params{};
     if (core::Status s = make_params<L>(ref_, params); !core::ok(s)) return s;
     if (core::Status s = ctrl_.configure(params); !core::ok(s)) return s;
+    if (kUseReferenceTable && !table_.build(ref_, hw::kSamplePeriod)) return core::Status::InputOutOfRange;
     ScalarReference r0;
     if (!reference_at(ref_, 0.0, r0)) return core::Status::InputOutOfRange;
     for (std::size_t i = 0; i < kN; ++i) {
@@ -86,7 +99,13 @@ class ControlLoop {
     // Reference and controller step, each timed.
     ScalarReference r;
     bool ref_ok = true;
-    auto do_ref = [&] { ref_ok = reference_at(ref_, t, r); };
+    auto do_ref = [&] {
+      if constexpr (kUseReferenceTable) {
+        table_.at_sample(k_, r);
+      } else {
+        ref_ok = reference_at(ref_, t, r);
+      }
+    };
     ref_instr_.add(icount::measure_instructions(do_ref));
     core::Vec<Scalar, kN> u{};
     core::Status st = core::Status::Ok;
@@ -127,6 +146,7 @@ class ControlLoop {
 
  private:
   Figure8 ref_;
+  ReferenceTable<kReferenceKnots> table_{};
   std::uint32_t samples_;
   Indices<kN> indices_;
   C ctrl_{};

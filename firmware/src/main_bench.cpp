@@ -1,5 +1,6 @@
 // Benchmark image for QEMU (run with -icount shift=10): calibrates the instruction counter,
-// times the soft-float library and the controller step (exact and fast) for ell = 16, 32, 64, and prints one
+// times the soft-float library, the controller step (exact and fast) for ell = 16, 32, 64 and
+// the reference (double IK and table), and prints one
 // "key: value" per line. Exit status 0 when the calibration holds and every step succeeded.
 #include "calibration.hpp"
 #include "controller_bench.hpp"
@@ -7,6 +8,7 @@
 #include "libm_bench.hpp"
 #include "line.hpp"
 #include "platform.hpp"
+#include "reference_bench.hpp"
 
 namespace {
 
@@ -22,6 +24,7 @@ FastController<64> g_f64;
 snarc::core::ControllerParams<Scalar, kN, 16> g_p16;
 snarc::core::ControllerParams<Scalar, kN, 32> g_p32;
 snarc::core::ControllerParams<Scalar, kN, 64> g_p64;
+ReferenceTable<kReferenceKnots> g_ref_table;
 
 }  // namespace
 
@@ -39,6 +42,14 @@ extern "C" int app_main() {
   steps_ok = controller_bench::run_and_report<16>(g_f16, g_p16, "fast.") && steps_ok;
   steps_ok = controller_bench::run_and_report<32>(g_f32, g_p32, "fast.") && steps_ok;
   steps_ok = controller_bench::run_and_report<64>(g_f64, g_p64, "fast.") && steps_ok;
+  // The fast step over the whole path with large errors, then with the sigma cap acting.
+  steps_ok = controller_bench::sweep_and_report<16>(g_f16, g_p16, false, 1) && steps_ok;
+  steps_ok = controller_bench::sweep_and_report<32>(g_f32, g_p32, false, 1) && steps_ok;
+  steps_ok = controller_bench::sweep_and_report<64>(g_f64, g_p64, false, 1) && steps_ok;
+  steps_ok = controller_bench::sweep_and_report<32>(g_f32, g_p32, true, 4) && steps_ok;
+  steps_ok = controller_bench::sweep_and_report<64>(g_f64, g_p64, true, 4) && steps_ok;
+  // The reference per sample: double IK against the table.
+  steps_ok = reference_bench::run_and_report(g_ref_table) && steps_ok;
   const bool ok = calibrated && steps_ok;
   Line{}.str("snarc-fw bench: ").str(ok ? "ok" : (calibrated ? "STEP FAILED" : "CALIBRATION FAILED")).emit();
   return ok ? 0 : 1;

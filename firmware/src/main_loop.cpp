@@ -62,7 +62,8 @@ extern "C" int app_main() {
   const auto& st = g_loop.step_instructions();
   const auto& rf = g_loop.reference_instructions();
   Line{}.str("loop.step_instructions: mean ").fixed(st.mean(), 1).str(" max ").num(st.max).emit();
-  Line{}.str("loop.reference_instructions: mean ").fixed(rf.mean(), 1).str(" max ").num(rf.max).emit();
+  Line{}.str("loop.reference_instructions: mean ").fixed(rf.mean(), 1).str(" max ").num(rf.max)
+      .str(kUseReferenceTable ? " table" : " double").emit();
 #if SNARC_FW_FAST
   const auto& an = g_loop.active_neurons();
   Line{}.str("loop.active_neurons: mean ").fixed(an.mean(), 1).str(" min ").num(an.min).str(" max ").num(an.max)

@@ -77,3 +77,11 @@ target_compile_definitions(firmware_pil_test PRIVATE
 if(TARGET snarc_firmware_images)
   add_dependencies(firmware_pil_test snarc_firmware_images)
 endif()
+
+# The firmware's tabulated reference against the double reference (host only).
+snarc_add_test(firmware_reference_table_test
+  SOURCES reference_table_test.cpp ${fw_src}/src/reference.cpp
+  LIBS snarc::core snarc::sim)
+add_dependencies(firmware_reference_table_test fw_scenario_header)
+target_include_directories(firmware_reference_table_test PRIVATE ${fw_scenario_dir} ${fw_src}/src)
+target_compile_definitions(firmware_reference_table_test PRIVATE SNARC_FW_SCALAR=float)

@@ -149,9 +149,10 @@ void expect_near_sim(const IndexSet& fw, const IndexSet& sim, const std::string&
 }
 
 // Instruction goals of issue 4 for the fast step (N = 2): 10 % and 20 % of the 84,000-cycle
-// budget of a 1 kHz loop. Both are reached in snarc_fw_bench (mean and max over its 256 steps,
-// the first 0.256 s of the path). In the 10 s closed loop (ell = 32) the mean meets the goal, the
-// max (all 32 neurons above 2^-31) does not: 8,907 (docs/embedded.md).
+// budget of a 1 kHz loop, asserted on the worst step of every measurement: the bench's 256
+// steps, its whole-path sweeps with large errors (all neurons evaluated, every saturation in its
+// tanh branch) without and with the sigma cap acting, and the 10 s closed loop
+// (docs/embedded.md). Instruction counts are deterministic for a given image.
 constexpr double kFastGoalL32 = 8400, kFastGoalL64 = 16800;
 
 // Relative tolerance of the fast loop's indices against the exact loop's (docs/embedded.md):
@@ -212,6 +213,21 @@ TEST(FirmwareQemu, BenchCalibratesAndMeasures) {
   EXPECT_LE(first(kv, "fast.step.l32", 1), kFastGoalL32) << r.output;
   EXPECT_LE(first(kv, "fast.step.l64", 1), kFastGoalL64) << r.output;
   EXPECT_LT(first(kv, "fast.step.l32"), first(kv, "step.l32") / 10.0);
+  // Whole path ("mean m max x active max a of L caps c steps n"): every neuron evaluated at
+  // some sample; the cap sweep caps every step, the other never.
+  for (const char* key : {"fast.path.l32", "fast.path.l64", "fast.cap.l32", "fast.cap.l64"}) {
+    const bool l32 = std::string(key).find("l32") != std::string::npos;
+    EXPECT_LE(first(kv, key, 1), l32 ? kFastGoalL32 : kFastGoalL64) << key << "\n" << r.output;
+    EXPECT_EQ(first(kv, key, 2), l32 ? 32.0 : 64.0) << key;
+    const bool cap = std::string(key).find("cap") != std::string::npos;
+    EXPECT_EQ(first(kv, key, 4), cap ? first(kv, key, 5) : 0.0) << key;
+  }
+  // The tabulated reference: under a fifth of the double IK's cost (measured a tenth), within
+  // the bounds of FirmwareReferenceTable (1e-6 rad, 1e-6 rad/s, 4e-6 rad/s^2; printed in 1e-9).
+  EXPECT_LT(first(kv, "ref.table", 1), first(kv, "ref.double") / 5.0) << r.output;
+  EXPECT_LE(first(kv, "ref.table_error_e9", 0), 1000.0) << r.output;
+  EXPECT_LE(first(kv, "ref.table_error_e9", 1), 1000.0) << r.output;
+  EXPECT_LE(first(kv, "ref.table_error_e9", 2), 4000.0) << r.output;
 }
 
 // The closed loop on the emulated M3 (float, soft-float libm) reproduces the host run.
@@ -239,8 +255,7 @@ TEST(FirmwareQemu, LoopMatchesHostRun) {
 
 // The fast loop image: same checks against the host's fast run (0.1 %), and its step cost.
 // The box set clamps W_hat entrywise (no sqrt, no rescale); the step cost follows the number
-// of neurons evaluated along the whole path (14 to 32, mean 22.5; the bench's arc has 21.2):
-// about 4,800 + 128 per neuron. Instruction counts are deterministic.
+// of neurons evaluated along the path (14 to 32, mean 22.5; the bench's arc has 21.2).
 TEST(FirmwareQemu, FastLoopMatchesHostRun) {
   SNARC_SKIP_WITHOUT_TOOLS();
   const auto r = test::run_qemu(SNARC_QEMU_ARM, image("snarc_fw_loop_fast.elf"), "shift=10,sleep=off");
@@ -249,9 +264,8 @@ TEST(FirmwareQemu, FastLoopMatchesHostRun) {
   EXPECT_EQ(first(kv, "loop.samples"), 10000.0);
   EXPECT_EQ(first(kv, "loop.rejected"), 0.0);
   EXPECT_EQ(first(kv, "loop.overruns"), 0.0);
-  EXPECT_LE(first(kv, "loop.step_instructions"), kFastGoalL32) << r.output;  // goal; measured 7,688 (eq29)
-  // The max misses the goal (all 32 neurons evaluated); bound at the measured 8,907 plus < 1 %.
-  EXPECT_LE(first(kv, "loop.step_instructions", 1), 9000.0) << r.output;
+  // The goal on the worst step of the 10,000 (the mean is below it too).
+  EXPECT_LE(first(kv, "loop.step_instructions", 1), kFastGoalL32) << r.output;
   // Neurons evaluated ("mean m min a max b of 32"): the same as in the host's fast run.
   const auto& an = host_fast_loop().active_neurons();
   EXPECT_NEAR(first(kv, "loop.active_neurons"), an.mean(), 0.05) << r.output;

@@ -1,7 +1,9 @@
-# Tests of the fast variant (include/snarc/core/fast): error bounds of the fixed-point kernels,
+# Tests of the fast variant (include/snarc/core/fast): error bounds of the fixed-point kernels
+# and saturations,
 # the fixed-point RBF layer against double, the controller against Controller<double>, its
 # certificate on random inputs, and no heap use in step().
 snarc_add_test(test_core_fast_fixed SOURCES test_fixed.cpp LIBS snarc::core)
+snarc_add_test(test_core_fast_saturation SOURCES test_fixed_saturation.cpp LIBS snarc::core)
 snarc_add_test(test_core_fast_rbf SOURCES test_fixed_rbf.cpp LIBS snarc::core)
 snarc_add_test(test_core_fast_controller SOURCES test_fast_controller.cpp LIBS snarc::core)
 snarc_add_test(test_core_fast_allocation SOURCES test_fast_allocation.cpp LIBS snarc::core)

@@ -46,9 +46,14 @@ struct Diff {
 
 // 20 s closed loop driven by the exact double controller; the fast and the exact float
 // controllers get the same (float-rounded) inputs. Returns the largest |u - u_double|.
+// sup_scale < 1 lowers sup ||sigma||_2 and _1 below the path's, so the sigma cap acts.
 template <std::size_t L>
-Diff closed_loop_difference() {
-  const auto pf = snarc::test::fast::trajectory_params<L>();
+Diff closed_loop_difference(float sup_scale = 1.0f) {
+  auto pf = snarc::test::fast::trajectory_params<L>();
+  if (sup_scale < 1.0f) {
+    pf.sigma_sup = pf.effective_sigma_sup() * sup_scale;
+    pf.sigma_sup1 = pf.effective_sigma_sup1() * sup_scale;
+  }
   core::Controller<double, 2, L> exact;
   core::Controller<float, 2, L> flt;
   static core::fast::Controller<2, L> fast;
@@ -69,6 +74,8 @@ Diff closed_loop_difference() {
     EXPECT_EQ(exact.step(static_cast<float>(t), 1e-3f, dv(q), dv(a), dv(b), dv(c), u), Status::Ok);
     EXPECT_EQ(flt.step(static_cast<float>(t), 1e-3f, q, a, b, c, ux), Status::Ok);
     EXPECT_EQ(fast.step(static_cast<float>(t), 1e-3f, q, a, b, c, uf), Status::Ok);
+    // The network term within its part of the certificate (what the cap is for).
+    for (std::size_t i = 0; i < 2; ++i) EXPECT_LE(std::fabs(fast.terms().u_network[i]), fast.certificate().network[i]);
     for (int i = 0; i < 2; ++i) {
       d.fast = std::max(d.fast, std::fabs(static_cast<double>(uf[i]) - u[i]));
       d.flt = std::max(d.flt, std::fabs(static_cast<double>(ux[i]) - u[i]));
@@ -85,9 +92,18 @@ Diff closed_loop_difference() {
     EXPECT_NEAR(tf.w_row_norm[i], te.w_row_norm[i], 1e-3);
     EXPECT_NEAR(tf.r_hat[i], te.r_hat[i], 1e-3);
   }
-  EXPECT_NEAR(tf.sigma_norm, te.sigma_norm, 1e-5);
+  // A cap near the Q30 resolution errs on the small side: never above the exact one.
+  if (sup_scale < 1e-3f) {
+    EXPECT_LE(tf.sigma_norm, te.sigma_norm * (1.0 + 1e-6));
+  } else {
+    EXPECT_NEAR(tf.sigma_norm, te.sigma_norm, 1e-5);
+  }
   EXPECT_EQ(fast.gain_clip_count(), 0u);
   EXPECT_EQ(fast.clamp_count(), exact.state().clamp_count);
+  EXPECT_EQ(fast.sigma_cap_count(), exact.state().sigma_cap_count);
+  if (sup_scale < 1.0f) {
+    EXPECT_GT(fast.sigma_cap_count(), 10000u);
+  }
   return d;
 }
 
@@ -102,6 +118,17 @@ TEST(FastController, ClosedLoopMatchesExactDouble) {
   EXPECT_LE(d16.fast, kOutputTolerance);
   EXPECT_LE(d32.fast, kOutputTolerance);
   EXPECT_LE(d64.fast, kOutputTolerance);
+}
+
+// The same with the sigma cap acting in most steps: sups at a quarter of the path's, and at
+// 1e-5 of it (a 2-norm cap near the Q30 resolution, where s2's rounding up makes c smaller).
+TEST(FastController, CappedClosedLoopMatchesExactDouble) {
+  const Diff quarter = closed_loop_difference<32>(0.25f);
+  const Diff tiny = closed_loop_difference<32>(1e-5f);
+  std::printf("sigma cap acting: max |u - u_double| (V) fast %.3g / %.3g, exact float %.3g / %.3g (sups x 0.25 / x 1e-5)\n",
+              quarter.fast, tiny.fast, quarter.flt, tiny.flt);
+  EXPECT_LE(quarter.fast, kOutputTolerance);
+  EXPECT_LE(tiny.fast, kOutputTolerance);
 }
 
 // Random input sequences (measurement up to 0.05 rad off the observer, i.e. far beyond what a

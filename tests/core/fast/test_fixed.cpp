@@ -12,6 +12,8 @@
 
 namespace fx = snarc::core::fast::fx;
 using snarc::core::fast::exp_neg_fast;
+using snarc::core::fast::recip_fast;
+using snarc::core::fast::rsqrt_fast;
 using snarc::core::fast::sqrt_fast;
 using snarc::core::fast::tanh_fast;
 
@@ -84,6 +86,29 @@ TEST(FastFixed, SqrtIsWithinOneUlp) {
   std::printf("sqrt_fast: max rel error %.3g\n", worst);
   EXPECT_EQ(sqrt_fast(0.0f), 0.0f);
   EXPECT_EQ(sqrt_fast(4.0f), 2.0f);
+}
+
+// rsqrt_fast and recip_fast: every 2nd float over four binades around 1 (both exponent
+// parities, and for recip both signs), then random magnitudes over the whole normal range.
+TEST(FastFixed, RsqrtAndRecipAreWithinOneUlp) {
+  double worst_rs = 0, worst_rc = 0;
+  auto check = [&](float x) {
+    const double xd = static_cast<double>(x);
+    worst_rs = std::max(worst_rs, std::fabs(static_cast<double>(rsqrt_fast(x)) * std::sqrt(xd) - 1.0));
+    worst_rc = std::max(worst_rc, std::fabs(static_cast<double>(recip_fast(x)) * xd - 1.0));
+    worst_rc = std::max(worst_rc, std::fabs(static_cast<double>(recip_fast(-x)) * -xd - 1.0));
+  };
+  for (std::uint32_t b = 0x3E800000u; b < 0x40800000u; b += 2) check(fx::from_bits(b));
+  std::mt19937_64 g(snarc::test::config().seed);
+  for (std::uint64_t k = 0; k < snarc::test::cases(1000000); ++k)
+    check(static_cast<float>(std::pow(10.0, snarc::test::uniform(g, -37, 37))));
+  EXPECT_LE(worst_rs, snarc::core::fast::kRsqrtRelError);
+  EXPECT_LE(worst_rc, snarc::core::fast::kRecipRelError);
+  std::printf("rsqrt_fast: max rel error %.3g, recip_fast: %.3g\n", worst_rs, worst_rc);
+  EXPECT_EQ(rsqrt_fast(4.0f), 0.5f);
+  EXPECT_EQ(recip_fast(-0.25f), -4.0f);
+  EXPECT_EQ(recip_fast(1.0f), 1.0f);
+  EXPECT_TRUE(std::isinf(recip_fast(0.0f)));
 }
 
 // Conversions: to_fixed rounds to nearest and saturates; to_float is exact to 1/2 ulp.

@@ -42,18 +42,21 @@ void check_layer(std::uint64_t cases) {
     }
     std::uint16_t idx[L];
     std::uint32_t sig[L];
-    std::uint64_t s1 = 0;
-    const std::size_t n = rbf.evaluate(a, b, c, idx, sig, s1);
+    std::uint64_t s1 = 0, s2 = 0;
+    const std::size_t n = rbf.evaluate(a, b, c, idx, sig, s1, s2);
     core::Vec<double, L> exact{};
     pd.network.evaluate(core::RbfNetwork<double, 2, L>::input({a[0], a[1]}, {b[0], b[1]}, {c[0], c[1]}), exact);
     bool on[L] = {};
-    std::uint64_t sum = 0;
+    std::uint64_t sum = 0, sum_sq = 0;
     for (std::size_t m = 0; m < n; ++m) {
       on[idx[m]] = true;
       sum += sig[idx[m]];
+      sum_sq += (static_cast<std::uint64_t>(sig[idx[m]]) * sig[idx[m]] + (1u << 30) - 1) >> 30;
       worst = std::max(worst, std::fabs(std::ldexp(static_cast<double>(sig[idx[m]]), -30) - exact[idx[m]]));
     }
     ASSERT_EQ(sum, s1);
+    ASSERT_EQ(sum_sq, s2);
+    ASSERT_EQ((core::fast::FixedRbf<2, L>::sum2(idx, sig, n)), s2);
     for (std::size_t j = 0; j < L; ++j)
       if (!on[j]) worst_skipped = std::max(worst_skipped, exact[j]);
     evaluated += n;
@@ -77,9 +80,9 @@ TEST(FastRbf, NarrowWidthsEvaluateFewNeurons) {
   const auto r = snarc::test::fast::ref(1.0);
   std::uint16_t idx[64];
   std::uint32_t sig[64];
-  std::uint64_t s1 = 0;
+  std::uint64_t s1 = 0, s2 = 0;
   const auto f = [](double v) { return static_cast<float>(v); };
-  const std::size_t n = rbf.evaluate({f(r.q[0]), f(r.q[1])}, {f(r.qd[0]), f(r.qd[1])}, {f(r.qdd[0]), f(r.qdd[1])}, idx, sig, s1);
+  const std::size_t n = rbf.evaluate({f(r.q[0]), f(r.q[1])}, {f(r.qd[0]), f(r.qd[1])}, {f(r.qdd[0]), f(r.qdd[1])}, idx, sig, s1, s2);
   EXPECT_LT(n, 32u);
   std::printf("width/4: %zu of 64 neurons evaluated\n", n);
 }

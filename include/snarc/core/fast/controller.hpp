@@ -5,9 +5,10 @@
 //   - the RBF layer, W_hat and its updates are fixed point (FixedRbf; W_hat in Q(kWq) of the
 //     weight-set bound per row), neurons with sigma < 2^-31 are not evaluated (exact test on
 //     the integer distance, so this holds for any input);
-//   - tanh in the saturations and the robust term is tanh_fast (|error| <= 1.2e-7), gamma_d's
-//     exp is exp_neg_fast, sqrt is sqrt_fast (1 ulp); divisions by constants are
-//     multiplications by reciprocals; float sums are regrouped (float rounding differs);
+//   - the saturations are FastSaturation (fixed point, |error| <= 3e-7 M), tanh in the robust
+//     term is tanh_fast (|error| <= 1.2e-7), gamma_d's exp is exp_neg_fast, sqrt is sqrt_fast
+//     (1 ulp); divisions by constants are multiplications by reciprocals; float sums are
+//     regrouped (float rounding differs);
 //   - the rest (observer, errors, feedback, alpha_hat) is float, as in the exact controller;
 //   - a W_hat update larger than twice the bound in one step (|Ts Gamma_i r_i| > 2 wbar_i) is
 //     clipped to it (counted in gain_clip_count()); the row-ball projection rounds inwards by
@@ -27,40 +28,11 @@
 #include "snarc/core/controller_params.hpp"
 #include "snarc/core/fast/fixed.hpp"
 #include "snarc/core/fast/fixed_rbf.hpp"
+#include "snarc/core/fast/fixed_saturation.hpp"
 #include "snarc/core/status.hpp"
 #include "snarc/core/types.hpp"
 
 namespace snarc::core::fast {
-
-/// One joint's saturation with precomputed reciprocals, evaluated with tanh_fast.
-struct FastSaturation {
-  SaturationKind kind = SaturationKind::LinearTanh;
-  float M = 1.0f, L = 0.5f, w = 0.5f, inv_w = 2.0f, inv_M = 1.0f;
-  std::uint32_t l_bits = 0;  ///< bits of L: |x| <= L is an integer compare
-
-  static FastSaturation from(const Saturation<float>& s) {
-    FastSaturation f;
-    f.kind = s.kind;
-    f.M = s.M;
-    f.L = s.L;
-    f.w = s.M - s.L;
-    f.inv_w = f.w > 0.0f ? 1.0f / f.w : 0.0f;
-    f.inv_M = s.M > 0.0f ? 1.0f / s.M : 0.0f;
-    f.l_bits = fx::bits(s.L);
-    return f;
-  }
-  /// s(x) of (29) / tanh type / identity; |s(x)| <= M.
-  float value(float x) const {
-    switch (kind) {
-      case SaturationKind::Identity: return x;
-      case SaturationKind::Tanh: return M * tanh_fast(x * inv_M);
-      case SaturationKind::LinearTanh:
-        if ((fx::bits(x) & 0x7FFFFFFFu) <= l_bits) return x;
-        return x > 0.0f ? L + w * tanh_fast((x - L) * inv_w) : -L + w * tanh_fast((x + L) * inv_w);
-    }
-    return x;
-  }
-};
 
 template <std::size_t N, std::size_t L>
 class Controller {
@@ -100,6 +72,10 @@ class Controller {
     nu_ = p.nu;
     gamma_d_ = p.gamma_d;
     inv_gamma0_ = 1.0f / p.gamma_d.gamma0;
+    nu_inv_gamma0_ = p.nu * inv_gamma0_;
+    gamma_varies_ = p.gamma_d.tau > 0.0f;
+    inv_tau_ = gamma_varies_ ? 1.0f / p.gamma_d.tau : 0.0f;
+    ts_bits_ = 0;  // the products with Ts are recomputed at the next step
     alpha_bar_ = p.alpha_bar;
     alpha0_ = p.alpha0;
     ws_kind_ = p.weight_set.kind;
@@ -111,8 +87,11 @@ class Controller {
     cap2_ = p.effective_sigma_sup();
     cap1_ = p.effective_sigma_sup1();
     const double c2 = static_cast<double>(cap2_), c1 = static_cast<double>(cap1_);
-    cap2_q_ = static_cast<std::uint64_t>(std::floor(c2 * c2 * 0x1p30 * (1.0 - 0x1p-21))) - rbf_.count();
+    // s2 is rounded up (sum2), so comparing it with the cap errs on the safe side.
+    cap2_q_ = static_cast<std::uint64_t>(std::floor(c2 * c2 * 0x1p30 * (1.0 - 0x1p-21)));
     cap1_q_ = static_cast<std::uint64_t>(std::floor(c1 * 0x1p30 * (1.0 - 0x1p-21)));
+    cap2_low_ = static_cast<float>(c2 * (1.0 - 0x1p-20));
+    cap1_low_ = static_cast<float>(c1 * (1.0 - 0x1p-20));
     cert_ = p.certificate();
     configured_ = true;
     return Status::Ok;
@@ -121,7 +100,7 @@ class Controller {
   /// Start at the measured position q0 (rad): qhat = q0, integral 0, W_hat 0, alpha0.
   void reset(const Vec<float, N>& q0) {
     q_hat_ = q0;
-    integral_ = filled<float, N>(0.0f);
+    kint_ = filled<float, N>(0.0f);
     for (auto& row : W_) row.fill(0);
     norm2_.fill(0);
     alpha_ = alpha0_;
@@ -131,6 +110,7 @@ class Controller {
     bad_in_row_ = 0;
     steps_ = rejected_ = clamp_count_ = sigma_cap_count_ = gain_clip_count_ = 0;
     n_active_ = 0;
+    sigma_scale_ = 1.0f;
     tm_ = StepTerms<float, N>{};
     initialised_ = configured_;
   }
@@ -156,14 +136,24 @@ class Controller {
       return Status::HoldLimitReached;
     }
     bad_in_row_ = 0;
+    // Products of Ts with constants, recomputed only when Ts changes (a fixed-rate loop: once).
+    if (fx::bits(ts) != ts_bits_) {
+      ts_bits_ = fx::bits(ts);
+      for (std::size_t i = 0; i < N; ++i) {
+        ts_gw_[i] = ts * gw_to_fix_[i];
+        ts_kdl_[i] = ts * kd_lambda_[i];
+      }
+      ts_ga_ = ts * gamma_alpha_;
+    }
 
     // Observer (15)-(16), tracking error, r_hat (13) and v = qd_o - qd_r.
     Vec<float, N> s_z{}, qhd{}, v{};
     for (std::size_t i = 0; i < N; ++i) {
       s_z[i] = esat_[i].value(z[i]);
-      // dq = qhat_dot - qd_d = kd Lambda int s(z) + Lambda s(z) + kd z, by (15)-(16).
+      // dq = qhat_dot - qd_d = kd Lambda int s(z) + Lambda s(z) + kd z, by (15)-(16);
+      // kint_ holds kd Lambda int s(z).
       const float ls_z = lambda_[i] * s_z[i];
-      const float dq = kd_lambda_[i] * integral_[i] + ls_z + kd_ * z[i];
+      const float dq = kint_[i] + ls_z + kd_ * z[i];
       qhd[i] = qd_d[i] + dq;
       tm_.e[i] = q[i] - q_d[i];
       const float a = dq + lambda_[i] * esat_[i].value(tm_.e[i]);
@@ -186,32 +176,40 @@ class Controller {
     }
 
     // Network term -W_hat sigma(x_d): fixed-point sigma of the non-negligible neurons, capped.
-    // ||sigma||^2 <= sum sigma, so the 2-norm is summed only when the 1-norm exceeds its cap.
-    std::uint64_t s1 = 0;
-    n_active_ = rbf_.evaluate(q_d, qd_d, qdd_d, active_.data(), sigma_.data(), s1);
-    if (s1 > cap1_q_ || s1 > cap2_q_) {
-      std::uint64_t s2 = FixedRbf<N, L>::sum2(active_.data(), sigma_.data(), n_active_);
-      if (s2 > cap2_q_ || s1 > cap1_q_) cap_sigma(s1, s2);
-    }
-    // One pass per row: y = W_i sigma with the old W_i, then the Euler step (11) of W_i with
-    // G = Ts Gamma_i r_i in Q(kWq + 2) of the bound (clipped at twice the bound), exact ||W_i||^2.
+    std::uint64_t s1 = 0, s2 = 0;
+    n_active_ = rbf_.evaluate(q_d, qd_d, qdd_d, active_.data(), sigma_.data(), s1, s2);
+    // Above a certified sup (2-norm or 1-norm), sigma is scaled by c < 1: applied to the
+    // output and to the update gains, W_hat (c sigma) = c (W_hat sigma), not per neuron.
+    const bool capped = s2 > cap2_q_ || s1 > cap1_q_;
+    sigma_scale_ = capped ? sigma_scale(s1, s2) : 1.0f;
+    const std::int32_t cq = capped ? fx::to_fixed(sigma_scale_, 30, 1 << 30) : 0;
+    if (capped) ++sigma_cap_count_;
+    // G_i = Ts Gamma_i r_i in Q(kWq + 2) of the bound (clipped at twice the bound); then one
+    // pass over the active neurons: y = W_hat sigma with the old W_hat, and the Euler step (11).
+    std::array<std::int32_t, N> G{};
     for (std::size_t i = 0; i < N; ++i) {
       const std::int32_t glim = std::int32_t{1} << (kWq + 3);  // |Ts Gamma_i r_i| <= 2 wbar_i
-      const std::int32_t G = fx::to_fixed(ts * tm_.r_hat[i] * gw_to_fix_[i], 2, glim);  // Q(kWq + 2)
-      if (G == glim || G == -glim) ++gain_clip_count_;
-      tm_.u_network[i] = -(fx::to_float_signed(network_and_update(i, G), kWq + 30) * ws_scale_[i]);
+      G[i] = fx::to_fixed(tm_.r_hat[i] * ts_gw_[i], 2, glim);
+      if (G[i] == glim || G[i] == -glim) ++gain_clip_count_;
+      if (capped) G[i] = static_cast<std::int32_t>((static_cast<std::int64_t>(G[i]) * cq) >> 30);
+    }
+    std::array<std::int64_t, N> y{};
+    network_and_update(G, y);
+    for (std::size_t i = 0; i < N; ++i) {
+      const float scale = capped ? ws_scale_[i] * sigma_scale_ : ws_scale_[i];
+      tm_.u_network[i] = -(fx::to_float_signed(y[i], kWq + 30) * scale);
     }
 
     // Robust term -alpha_hat tanh(nu alpha_hat r_hat / gamma_d(t)) of (10).
-    float inv_gamma = inv_gamma0_;
-    if (gamma_d_.tau > 0.0f) {
-      const float tt = t > 0.0f ? t : 0.0f;
-      tm_.gamma_d = gamma_d_.gamma_inf + (gamma_d_.gamma0 - gamma_d_.gamma_inf) * exp_neg_fast(tt / gamma_d_.tau);
-      inv_gamma = 1.0f / tm_.gamma_d;
+    float nu_inv_gamma = nu_inv_gamma0_;
+    if (gamma_varies_) {
+      const float tt = static_cast<std::int32_t>(fx::bits(t)) > 0 ? t : 0.0f;
+      tm_.gamma_d = gamma_d_.gamma_inf + (gamma_d_.gamma0 - gamma_d_.gamma_inf) * exp_neg_fast(tt * inv_tau_);
+      nu_inv_gamma = nu_ / tm_.gamma_d;
     } else {
       tm_.gamma_d = gamma_d_.gamma0;
     }
-    const float k_rob = nu_ * alpha_ * inv_gamma;
+    const float k_rob = alpha_ * nu_inv_gamma;
     for (std::size_t i = 0; i < N; ++i) tm_.u_robust[i] = -alpha_ * tanh_fast(k_rob * tm_.r_hat[i]);
 
     // Sum (10), then the safety clamp to the actuator limit.
@@ -220,7 +218,7 @@ class Controller {
       tm_.u_unclamped[i] = ui;
       if ((fx::bits(ui) & 0x7FFFFFFFu) > out_lim_bits_[i]) {
         const float lim = out_lim_[i];
-        ui = (fx::bits(ui) & 0x7FFFFFFFu) > 0x7F800000u ? 0.0f : (ui > 0.0f ? lim : -lim);
+        ui = (fx::bits(ui) & 0x7FFFFFFFu) > 0x7F800000u ? 0.0f : ((fx::bits(ui) >> 31) != 0u ? -lim : lim);
         ++clamp_count_;
       }
       u[i] = ui;
@@ -233,7 +231,7 @@ class Controller {
     float r_norm2 = tm_.r_hat[0] * tm_.r_hat[0];
     for (std::size_t i = 1; i < N; ++i) r_norm2 += tm_.r_hat[i] * tm_.r_hat[i];
     project();
-    const float an = alpha_ + ts * gamma_alpha_ * sqrt_fast(r_norm2);
+    const float an = alpha_ + ts_ga_ * sqrt_fast(r_norm2);
     const std::uint32_t ab = fx::bits(an);  // projection onto [0, alpha_bar] on the bits
     alpha_ = (ab >> 31) != 0u || ab > 0x7F800000u ? 0.0f : (ab > fx::bits(alpha_bar_) ? alpha_bar_ : an);
     tm_.alpha_hat = alpha_;
@@ -241,7 +239,7 @@ class Controller {
     // Observer states to the next sample.
     for (std::size_t i = 0; i < N; ++i) {
       q_hat_[i] += ts * qhd[i];
-      integral_[i] += ts * s_z[i];
+      kint_[i] += ts_kdl_[i] * s_z[i];
     }
     t_last_ = t;
     has_t_last_ = true;
@@ -253,8 +251,8 @@ class Controller {
   StepTerms<float, N> terms() const {
     StepTerms<float, N> t = tm_;
     for (std::size_t i = 0; i < N; ++i)
-      t.w_row_norm[i] = std::sqrt(fx::to_float(norm2_[i], 2 * kWq)) * ws_scale_[i];
-    t.sigma_norm = std::sqrt(fx::to_float(FixedRbf<N, L>::sum2(active_.data(), sigma_.data(), n_active_), 30));
+      t.w_row_norm[i] = std::sqrt(fx::to_float(row_norm2(i), 2 * kWq)) * ws_scale_[i];
+    t.sigma_norm = sigma_scale_ * std::sqrt(fx::to_float(FixedRbf<N, L>::sum2(active_.data(), sigma_.data(), n_active_), 30));
     return t;
   }
 
@@ -302,41 +300,67 @@ class Controller {
     return b < 0 ? -(b & 0x7FFFFFFF) : b;
   }
 
-  // Scales sigma down to the certified sups (2-norm and 1-norm), rounding down.
-  void cap_sigma(std::uint64_t& s1, std::uint64_t& s2) {
-    const float sn = std::sqrt(fx::to_float(s2, 30)), sa = fx::to_float(s1, 30);
-    float c = 1.0f;
-    if (s2 > cap2_q_) c = cap2_ / sn;
-    if (s1 > cap1_q_ && cap1_ / sa < c) c = cap1_ / sa;
-    const auto cq = static_cast<std::uint32_t>(fx::to_fixed(c * (1.0f - 0x1p-20f), 30, 1 << 30));
-    s1 = s2 = 0;
-    for (std::size_t a = 0; a < n_active_; ++a) {
-      std::uint32_t& s = sigma_[active_[a]];
-      s = static_cast<std::uint32_t>((static_cast<std::uint64_t>(s) * cq) >> 30);
-      s1 += s;
-      s2 += (static_cast<std::uint64_t>(s) * s) >> 30;
+  // The scale c < 1 that brings sigma (sums s1, s2 in Q30) within both certified sups,
+  // min(cap2 / ||sigma||_2, cap1 / ||sigma||_1) over the sups exceeded, by rsqrt_fast and
+  // recip_fast; the caps are lowered by 2^-20 (more than the float rounding here).
+  float sigma_scale(std::uint64_t s1, std::uint64_t s2) const {
+    // Positive floats order as their bits; s2 >= ||sigma||^2, so cap2 / sqrt(s2) is safe.
+    std::uint32_t c = fx::bits(1.0f);
+    if (s2 > cap2_q_) c = fx::bits(cap2_low_ * rsqrt_fast(fx::to_float(s2, 30)));
+    if (s1 > cap1_q_) {
+      const std::uint32_t c1 = fx::bits(cap1_low_ * recip_fast(fx::to_float(s1, 30)));
+      c = c1 < c ? c1 : c;
     }
-    ++sigma_cap_count_;
+    return fx::from_bits(c);
   }
 
-  // Returns W_i sigma (Q(kWq + 30)) with the old W_i; then W_i += G sigma on the active
-  // columns, keeping ||W_i||^2 exact in norm2_; Box clamps the entries.
-  std::int64_t network_and_update(std::size_t i, std::int32_t G) {
-    const std::int32_t box = std::int32_t{1} << kWq;
-    std::uint64_t n2 = norm2_[i];
-    std::int64_t y = 0;
+  // y_i = W_i sigma (Q(kWq + 30)) with the old W_hat; then W_i += G_i sigma (rounded) on the
+  // active columns. Box: each entry clamped to the bound (its projection), norms not kept;
+  // balls: ||W_i||^2 kept exact in norm2_ for project(). Entries stay within 3 2^kWq and
+  // sigma <= 2^30, so every product is a signed 32x32 -> 64 multiply.
+  void network_and_update(const std::array<std::int32_t, N>& G, std::array<std::int64_t, N>& y) {
+    const std::int64_t half = std::int64_t{1} << 31;
+    if (ws_kind_ == WeightSetKind::Box) {
+      // Local copies of the gains and sums, so that they can stay in registers.
+      const std::int32_t box = std::int32_t{1} << kWq;
+      const std::array<std::int32_t, N> g = G;
+      std::array<std::int64_t, N> acc{};
+      const std::uint16_t* const end = active_.data() + n_active_;
+      for (const std::uint16_t* p = active_.data(); p != end; ++p) {
+        const std::size_t k = *p;
+        const auto sk = static_cast<std::int32_t>(sigma_[k]);
+        for (std::size_t i = 0; i < N; ++i) {
+          const std::int32_t w = W_[i][k];
+          acc[i] += static_cast<std::int64_t>(w) * sk;
+          const std::int32_t wn = w + static_cast<std::int32_t>((static_cast<std::int64_t>(g[i]) * sk + half) >> 32);
+          W_[i][k] = wn > box ? box : (wn < -box ? -box : wn);
+        }
+      }
+      y = acc;
+      return;
+    }
+    std::array<std::uint64_t, N> n2 = norm2_;
     for (std::size_t a = 0; a < n_active_; ++a) {
       const std::size_t k = active_[a];
-      const std::int32_t w = W_[i][k];
-      const auto sk = static_cast<std::int32_t>(sigma_[k]);  // <= 2^30: signed 32x32 products
-      y += static_cast<std::int64_t>(w) * sk;
-      std::int32_t wn = w + static_cast<std::int32_t>((static_cast<std::int64_t>(G) * sk + (std::int64_t{1} << 31)) >> 32);
-      if (ws_kind_ == WeightSetKind::Box) wn = wn > box ? box : (wn < -box ? -box : wn);
-      n2 += static_cast<std::uint64_t>(static_cast<std::int64_t>(wn - w) * (static_cast<std::int64_t>(wn) + w));
-      W_[i][k] = wn;
+      const auto sk = static_cast<std::int32_t>(sigma_[k]);
+      for (std::size_t i = 0; i < N; ++i) {
+        const std::int32_t w = W_[i][k];
+        y[i] += static_cast<std::int64_t>(w) * sk;
+        const auto d = static_cast<std::int32_t>((static_cast<std::int64_t>(G[i]) * sk + half) >> 32);
+        const std::int32_t sum = 2 * w + d;  // |wn + w| <= 2^(kWq + 2)
+        n2[i] += static_cast<std::uint64_t>(static_cast<std::int64_t>(d) * sum);  // wn^2 - w^2
+        W_[i][k] = w + d;
+      }
     }
-    norm2_[i] = n2;
-    return y;
+    norm2_ = n2;
+  }
+
+  // ||W_i||^2 in Q(2 kWq): kept by the update for the balls, summed here for the box.
+  std::uint64_t row_norm2(std::size_t i) const {
+    if (ws_kind_ != WeightSetKind::Box) return norm2_[i];
+    std::uint64_t s = 0;
+    for (std::size_t k = 0; k < rbf_.count(); ++k) s += static_cast<std::uint64_t>(static_cast<std::int64_t>(W_[i][k]) * W_[i][k]);
+    return s;
   }
 
   // Projection onto the row balls or the Frobenius ball (Box is done in update_row).
@@ -385,17 +409,24 @@ class Controller {
   Vec<float, N> lambda_{}, kd_lambda_{}, out_lim_{}, ws_scale_{}, gw_to_fix_{};
   std::array<std::uint32_t, N> out_lim_bits_{};
   float kd_ = 0.0f, gamma_alpha_ = 0.0f, nu_ = 0.0f, inv_gamma0_ = 1.0f, alpha_bar_ = 1.0f, alpha0_ = 0.0f;
+  float nu_inv_gamma0_ = 0.0f, inv_tau_ = 0.0f;
+  bool gamma_varies_ = false;
   GammaD<float> gamma_d_{};
   WeightSetKind ws_kind_ = WeightSetKind::RowBall;
   std::uint32_t input_lim_bits_ = 0, jump_bits_ = 0, max_ts_bits_ = 0, hold_limit_ = 0;
   float cap2_ = 0.0f, cap1_ = 0.0f;
   std::uint64_t cap2_q_ = 0, cap1_q_ = 0;
+  float cap2_low_ = 0.0f, cap1_low_ = 0.0f;  ///< the sups lowered by 2^-20
   Certificate<float, N> cert_{};
   bool configured_ = false;
 
   // State.
   bool initialised_ = false;
-  Vec<float, N> q_hat_{}, integral_{}, u_last_{};
+  Vec<float, N> q_hat_{}, kint_{}, u_last_{};
+  // Ts and its products with constants (Ts Gamma_W scaled, Ts kd Lambda, Ts gamma_alpha).
+  std::uint32_t ts_bits_ = 0;
+  Vec<float, N> ts_gw_{}, ts_kdl_{};
+  float ts_ga_ = 0.0f;
   std::array<std::array<std::int32_t, L>, N> W_{};
   std::array<std::uint64_t, N> norm2_{};
   float alpha_ = 0.0f, t_last_ = 0.0f;
@@ -405,6 +436,7 @@ class Controller {
   std::array<std::uint32_t, L> sigma_{};
   std::array<std::uint16_t, L> active_{};
   std::size_t n_active_ = 0;
+  float sigma_scale_ = 1.0f;  ///< the cap's c in the last step (1: not capped)
   StepTerms<float, N> tm_{};
 };
 

@@ -9,6 +9,7 @@
 //                     |tanh_fast(x)| <= 1 exactly, odd, NaN passes through.
 //   exp_neg_fast(a):  |exp_neg_fast(a) - e^-a| <= kExpNegAbsError = 1.2e-7 for a >= 0.
 //   sqrt_fast(x):     relative error <= kSqrtRelError = 1.2e-7 (1 float ulp) for x >= 0.
+//   rsqrt_fast(x), recip_fast(x): relative error <= 1.2e-7 (1 float ulp) for normal x.
 #pragma once
 
 #include <bit>
@@ -21,6 +22,9 @@ namespace snarc::core::fast {
 inline constexpr double kTanhAbsError = 1.2e-7;
 /// Documented (and tested) relative error of sqrt_fast.
 inline constexpr double kSqrtRelError = 1.2e-7;
+/// Documented (and tested) relative errors of rsqrt_fast and recip_fast.
+inline constexpr double kRsqrtRelError = 1.2e-7;
+inline constexpr double kRecipRelError = 1.2e-7;
 /// Documented (and tested) absolute error of exp_neg_fast.
 inline constexpr double kExpNegAbsError = 1.2e-7;
 
@@ -113,11 +117,30 @@ inline constexpr std::uint32_t kRsqrtTable[16] = {
     0u, 0u, 0u, 0u, 1012333500u, 915690104u, 842312387u, 784150157u,
     736580814u, 696735698u, 662727842u, 633258380u, 607400100u, 584471019u, 563956835u, 545461392u};
 
+/// 1/sqrt(v) in Q30 for v in Q28 in [1, 4): a 12-entry table (error < 6.1 %) and three Newton
+/// steps (error < 1e-9).
+constexpr std::uint32_t rsqrt_q28(std::uint32_t v) {
+  std::uint32_t y = kRsqrtTable[v >> 26];
+  for (int it = 0; it < 3; ++it) {
+    const auto y2 = static_cast<std::uint32_t>((static_cast<std::uint64_t>(y) * y) >> 30);
+    const auto vy2 = static_cast<std::uint32_t>((static_cast<std::uint64_t>(v) * y2) >> 28);
+    y = static_cast<std::uint32_t>((static_cast<std::uint64_t>(y) * (0xC0000000u - vy2)) >> 31);
+  }
+  return y;
+}
+
+/// 2^60 / d (1/x in Q30 for x = d 2^-30) for d in [2^30, 2^31]: a 16-bit estimate by the
+/// hardware divider and one Newton step (relative error < 2^-27).
+constexpr std::uint32_t recip_q30(std::uint32_t d) {
+  std::uint32_t y = (0x80000000u / (d >> 15)) << 14;
+  const auto t = static_cast<std::uint32_t>((static_cast<std::uint64_t>(d) * y) >> 30);
+  return static_cast<std::uint32_t>((static_cast<std::uint64_t>(y) * (0x80000000u - t)) >> 30);
+}
+
 }  // namespace fx
 
 /// sqrt(x) for x >= 0 (NaN, +inf and negative x give std::sqrt's result): v = mantissa in
-/// [1, 4) with an even exponent, 1/sqrt(v) from a 12-entry table (error < 6.1 %) and three
-/// Newton steps in Q30 (error < 1e-9), sqrt = v / sqrt(v), rounded to float.
+/// [1, 4) with an even exponent, 1/sqrt(v) by fx::rsqrt_q28, sqrt = v / sqrt(v), rounded to float.
 inline float sqrt_fast(float x) {
   const std::uint32_t b = fx::bits(x);
   if (b - 0x00800000u >= 0x7F000000u) return std::sqrt(x);  // 0, subnormal, inf, NaN, negative
@@ -128,35 +151,58 @@ inline float sqrt_fast(float x) {
     e -= 1;
   }
   const std::uint32_t v = m << 5;  // Q28, in [1, 4)
-  std::uint32_t y = fx::kRsqrtTable[v >> 26];
-  for (int it = 0; it < 3; ++it) {
-    const auto y2 = static_cast<std::uint32_t>((static_cast<std::uint64_t>(y) * y) >> 30);
-    const auto vy2 = static_cast<std::uint32_t>((static_cast<std::uint64_t>(v) * y2) >> 28);
-    y = static_cast<std::uint32_t>((static_cast<std::uint64_t>(y) * (0xC0000000u - vy2)) >> 31);
-  }
-  const auto r = static_cast<std::uint32_t>((static_cast<std::uint64_t>(v) * y) >> 28);  // Q30
+  const auto r = static_cast<std::uint32_t>((static_cast<std::uint64_t>(v) * fx::rsqrt_q28(v)) >> 28);  // Q30
   return fx::to_float(r, 30 - e / 2);
 }
 
-/// tanh(x) with |error| <= kTanhAbsError: |x| to Q26, E = e^{-2|x|} = 2^{-2|x| log2 e} by
-/// exp2_neg_q24, 1/(1+E) by the hardware divider (16-bit estimate) and one Newton step,
-/// tanh|x| = 1 - 2E/(1+E); |x| >= 9 gives +-1 (1 - tanh 9 = 3.0e-8).
+/// 1/sqrt(x) for x > 0 with relative error <= kRsqrtRelError (other x: 1 / std::sqrt(x)).
+inline float rsqrt_fast(float x) {
+  const std::uint32_t b = fx::bits(x);
+  if (b - 0x00800000u >= 0x7F000000u) return 1.0f / std::sqrt(x);  // 0, subnormal, inf, NaN, negative
+  int e = static_cast<int>(b >> 23) - 127;
+  std::uint32_t m = (b & 0x7FFFFFu) | 0x800000u;
+  if ((e & 1) != 0) {
+    m <<= 1;
+    e -= 1;
+  }
+  return fx::to_float(fx::rsqrt_q28(m << 5), 30 + e / 2);
+}
+
+/// 1/x for finite x != 0 with relative error <= kRecipRelError (0, subnormal, inf, NaN: 1/x).
+inline float recip_fast(float x) {
+  const std::uint32_t b = fx::bits(x), ab = b & 0x7FFFFFFFu;
+  if (ab - 0x00800000u >= 0x7F000000u) return 1.0f / x;
+  const int e = static_cast<int>(ab >> 23) - 127;
+  const std::uint32_t d = ((ab & 0x7FFFFFu) | 0x800000u) << 7;  // mantissa in Q30, [1, 2)
+  return fx::from_bits((b & 0x80000000u) | fx::bits(fx::to_float(fx::recip_q30(d), 30 + e)));
+}
+
+namespace fx {
+
+/// tanh(a 2^-26) in Q30 for 0 <= a < 9 2^26 (the kernel of tanh_fast, same error bound):
+/// E = e^{-2x} = 2^{-2x log2 e} by exp2_neg_q24, 1/(1+E) by the hardware divider (16-bit
+/// estimate) and one Newton step, tanh x = 1 - 2E/(1+E); result in [0, 2^30].
+constexpr std::uint32_t tanh_q26(std::uint32_t a) {
+  const auto b = static_cast<std::uint32_t>((static_cast<std::uint64_t>(a) * k2Log2eQ30) >> 32);  // Q24
+  const std::uint32_t e = exp2_neg_q24(b);  // Q30
+  const std::uint32_t d = (1u << 30) + e;   // 1 + E in Q30, in [1, 2]
+  const std::uint32_t y = recip_q30(d);     // 1/(1+E) in Q30
+  const auto two_e_y = static_cast<std::int32_t>((static_cast<std::uint64_t>(e) * y) >> 29);
+  const std::int32_t th = (1 << 30) - two_e_y;
+  return th < 0 ? 0u : static_cast<std::uint32_t>(th);
+}
+
+}  // namespace fx
+
+/// tanh(x) with |error| <= kTanhAbsError: |x| to Q26 and fx::tanh_q26; |x| >= 9 gives +-1
+/// (1 - tanh 9 = 3.0e-8).
 inline float tanh_fast(float x) {
   const std::uint32_t bx = fx::bits(x);
   const std::uint32_t ax = bx & 0x7FFFFFFFu, sign = bx & 0x80000000u;
   if (ax >= 0x41100000u) return ax > 0x7F800000u ? x : fx::from_bits(sign | 0x3F800000u);  // |x| >= 9
   if (ax < 0x32000000u) return x;  // |x| < 2^-27: tanh x = x to float precision
   const auto a = static_cast<std::uint32_t>(fx::to_fixed(fx::from_bits(ax), 26, 0x7FFFFFFF));  // Q26
-  const auto b = static_cast<std::uint32_t>((static_cast<std::uint64_t>(a) * fx::k2Log2eQ30) >> 32);  // Q24
-  const std::uint32_t e = fx::exp2_neg_q24(b);  // Q30
-  const std::uint32_t d = (1u << 30) + e;       // 1 + E in Q30, in [1, 2]
-  std::uint32_t y = (0x80000000u / (d >> 15)) << 14;  // ~1/(1+E), Q30, relative error < 2^-14
-  const auto t = static_cast<std::uint32_t>((static_cast<std::uint64_t>(d) * y) >> 30);
-  y = static_cast<std::uint32_t>((static_cast<std::uint64_t>(y) * (0x80000000u - t)) >> 30);  // Newton
-  const auto two_e_y = static_cast<std::int32_t>((static_cast<std::uint64_t>(e) * y) >> 29);
-  std::int32_t th = (1 << 30) - two_e_y;
-  if (th < 0) th = 0;
-  return fx::from_bits(sign | fx::bits(fx::to_float(static_cast<std::uint64_t>(th), 30)));
+  return fx::from_bits(sign | fx::bits(fx::to_float(fx::tanh_q26(a), 30)));
 }
 
 /// e^-a for a >= 0 (a < 0 is treated as 0) with |error| <= kExpNegAbsError.

@@ -44,6 +44,8 @@ class FixedRbf {
   static constexpr std::int32_t kCoordLimit = std::int32_t{1} << kCoordBits;
   /// sigma is neglected (set to 0) when its exponent b = -log2 sigma reaches this.
   static constexpr int kCutExponent = 31;
+  /// 2^30 - 1: added before >> 30 to round a Q60 square up.
+  static constexpr std::uint64_t kQ30Round = (std::uint64_t{1} << 30) - 1;
 
   /// Converts `net` (already validated); InvalidNetwork if a centre's scale cannot be held.
   [[nodiscard]] Status configure(const RbfNetwork<float, N, L>& net) {
@@ -97,10 +99,10 @@ class FixedRbf {
   }
 
   /// sigma of x_d = [q_d; qd_d; qdd_d]: indices of the evaluated centres in `idx`, their sigma
-  /// in Q30 in `sigma[idx[a]]` (other entries untouched) and sum sigma (Q30) in s1.
-  /// Returns the number of evaluated centres. (||sigma||^2 <= s1 since sigma <= 1; see sum2.)
+  /// in Q30 in `sigma[idx[a]]` (other entries untouched), sum sigma (Q30) in s1 and
+  /// sum ceil(sigma^2 2^-30) (Q30, as sum2) in s2. Returns the number of evaluated centres.
   std::size_t evaluate(const Vec<float, N>& q_d, const Vec<float, N>& qd_d, const Vec<float, N>& qdd_d,
-                       std::uint16_t* idx, std::uint32_t* sigma, std::uint64_t& s1) const {
+                       std::uint16_t* idx, std::uint32_t* sigma, std::uint64_t& s1, std::uint64_t& s2) const {
     // Scaled input in units of h, saturated at +-B.
     std::array<std::int32_t, kInputs> x{};
     for (std::size_t i = 0; i < N; ++i) {
@@ -108,10 +110,10 @@ class FixedRbf {
       x[N + i] = coord(N + i, qd_d[i]);
       x[2 * N + i] = coord(2 * N + i, qdd_d[i]);
     }
+    // Pass 1: exact squared distances; neurons beyond the cut radius are skipped, the others
+    // get their exponent b = d2 log2(e) / lambda_k^2 (Q24), kept in sigma[k] for pass 2.
     std::size_t n = 0;
-    std::uint64_t a1 = 0;
     for (std::size_t k = 0; k < count_; ++k) {
-      // Exact squared distance; neurons beyond the cut radius are skipped.
       std::int64_t d2 = 0;
 #pragma GCC unroll 12
       for (std::size_t j = 0; j < kInputs; ++j) {
@@ -120,20 +122,26 @@ class FixedRbf {
       }
       if (d2 >= thresh_[k]) continue;
       const auto dd = static_cast<std::uint32_t>(static_cast<std::uint64_t>(d2) >> shift_[k]);
-      const auto bq = static_cast<std::uint32_t>((static_cast<std::uint64_t>(dd) * mult_[k]) >> 32);
-      const std::uint32_t s = fx::exp2_neg_q24(bq);
-      sigma[k] = s;
+      sigma[k] = static_cast<std::uint32_t>((static_cast<std::uint64_t>(dd) * mult_[k]) >> 32);
       idx[n++] = static_cast<std::uint16_t>(k);
+    }
+    // Pass 2: sigma_k = 2^-b in Q30 and the sums (two short loops keep the M3's registers).
+    std::uint64_t a1 = 0, a2 = 0;
+    for (std::size_t a = 0; a < n; ++a) {
+      const std::uint32_t s = fx::exp2_neg_q24(sigma[idx[a]]);
+      sigma[idx[a]] = s;
       a1 += s;
+      a2 += (static_cast<std::uint64_t>(s) * s + kQ30Round) >> 30;
     }
     s1 = a1;
+    s2 = a2;
     return n;
   }
 
-  /// sum floor(sigma_k^2 2^-30) over idx[0..n-1] (Q30; below ||sigma||^2 by < n 2^-30).
+  /// sum ceil(sigma_k^2 2^-30) over idx[0..n-1] (Q30; at or above ||sigma||^2, by < n 2^-30).
   static std::uint64_t sum2(const std::uint16_t* idx, const std::uint32_t* sigma, std::size_t n) {
     std::uint64_t a2 = 0;
-    for (std::size_t a = 0; a < n; ++a) a2 += (static_cast<std::uint64_t>(sigma[idx[a]]) * sigma[idx[a]]) >> 30;
+    for (std::size_t a = 0; a < n; ++a) a2 += (static_cast<std::uint64_t>(sigma[idx[a]]) * sigma[idx[a]] + kQ30Round) >> 30;
     return a2;
   }
 

@@ -1,0 +1,84 @@
+// Saturations of the fast controller (snarc::core::fast) in fixed point: the same functions as
+// snarc::core::Saturation (identity, tanh type M tanh(x/M), and (29)), evaluated with integer
+// arithmetic between one float -> fixed and one fixed -> float conversion.
+//
+// Method, for |x| > L (the tanh type is (29) with L = 0, w = M):
+//   s(x) = sign(x) (L + w tanh((|x| - L) / w)),  w = M - L.
+// |x| is taken to Q(f), f the largest with (L + 9 w) 2^f <= 2^30 (so every operand fits 32
+// bits); (|x| - L) / w to Q26 by one multiply with a precomputed reciprocal; tanh by
+// fx::tanh_q26; L + w tanh in Q(f), capped at floor(M 2^f); rounded to float. |x| >= L + 9 w
+// gives +-M (1 - tanh 9 = 3.0e-8). |x| <= L gives x exactly; NaN passes through.
+// Error against the exact s in double (tests/core/fast/test_fixed_saturation.cpp):
+//   |s_fast(x) - s(x)| <= w (kTanhAbsError + 2^-26) + 2.5 2^-f + ulp(M)/2 <= kSaturationRelError M,
+// and |s_fast(x)| <= M exactly.
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+
+#include "snarc/core/fast/fixed.hpp"
+#include "snarc/core/saturation.hpp"
+
+namespace snarc::core::fast {
+
+/// Documented (and tested) error of FastSaturation::value, relative to the level M.
+inline constexpr double kSaturationRelError = 3e-7;
+
+/// One joint's saturation with its fixed-point constants (see the file comment).
+struct FastSaturation {
+  SaturationKind kind = SaturationKind::Identity;
+  float M = 1.0f;
+  std::uint32_t l_bits = 0;    ///< bits of L: |x| <= L is an integer compare
+  std::uint32_t top_bits = 0;  ///< bits of L + 9 w: above, s = +-M
+  std::uint32_t m_bits = 0;    ///< bits of M
+  int frac = 0;                ///< f: |x| in Q(f)
+  std::int32_t Lq = 0, Wq = 0, Mq = 0;  ///< round(L 2^f), round(w 2^f), floor(M 2^f)
+  std::uint32_t mul = 0;       ///< (|x| 2^f - Lq) mul >> shift = (|x| - L) / w in Q26
+  int shift = 0;
+
+  /// Constants for `s` (a validated saturation: M > 0, 0 <= L < M for (29)).
+  static FastSaturation from(const Saturation<float>& s) {
+    FastSaturation f;
+    f.kind = s.kind;
+    f.M = s.M;
+    if (s.kind == SaturationKind::Identity) return f;
+    const double M = static_cast<double>(s.M);
+    const double L = s.kind == SaturationKind::LinearTanh ? static_cast<double>(s.L) : 0.0;
+    const double w = M - L;
+    f.l_bits = fx::bits(static_cast<float>(L));
+    const double top = L + 9.0 * w;
+    f.top_bits = fx::bits(static_cast<float>(top));
+    f.m_bits = fx::bits(s.M);
+    // The float top may round up: 2^-20 of headroom keeps |x| 2^f below 2^30 (1 + 2^-20).
+    f.frac = static_cast<int>(std::floor(std::log2(0x1p30 / (top * (1.0 + 0x1p-20)))));
+    f.Lq = static_cast<std::int32_t>(std::llround(std::ldexp(L, f.frac)));
+    f.Wq = static_cast<std::int32_t>(std::llround(std::ldexp(w, f.frac)));
+    f.Mq = static_cast<std::int32_t>(std::floor(std::ldexp(M, f.frac)));
+    // mul in [2^31, 2^32): one 32 x 32 -> 64 multiply and a shift.
+    const double g = std::ldexp(1.0, 26 - f.frac) / w;
+    f.shift = 31 - std::ilogb(g);
+    double m = std::round(std::ldexp(g, f.shift));
+    if (m >= 0x1p32) {
+      --f.shift;
+      m = std::round(std::ldexp(g, f.shift));
+    }
+    f.mul = static_cast<std::uint32_t>(m);
+    return f;
+  }
+
+  /// s(x); |s(x)| <= M.
+  float value(float x) const {
+    if (kind == SaturationKind::Identity) return x;
+    const std::uint32_t b = fx::bits(x), ax = b & 0x7FFFFFFFu;
+    if (ax <= l_bits) return x;
+    if (ax >= top_bits) return ax > 0x7F800000u ? x : fx::from_bits((b & 0x80000000u) | m_bits);
+    // |x| >= L rounds to at least Lq, so d >= 0; t < 9.01 2^26.
+    const auto d = static_cast<std::uint32_t>(fx::to_fixed(fx::from_bits(ax), frac, 0x7FFFFFFF) - Lq);
+    const auto t = static_cast<std::uint32_t>((static_cast<std::uint64_t>(d) * mul) >> shift);
+    std::int64_t r = Lq + static_cast<std::int64_t>((static_cast<std::uint64_t>(static_cast<std::uint32_t>(Wq)) * fx::tanh_q26(t)) >> 30);
+    if (r > Mq) r = Mq;
+    return fx::from_bits((b & 0x80000000u) | fx::bits(fx::to_float(static_cast<std::uint64_t>(r), frac)));
+  }
+};
+
+}  // namespace snarc::core::fast
