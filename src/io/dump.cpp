@@ -1,6 +1,7 @@
 // The resolved scenario as YAML: every field written out, numbers in their shortest exact
 // form, in the layout the loader reads (docs/scenarios.md).
 #include <cctype>
+#include <cmath>
 #include <cstdio>
 #include <sstream>
 #include <string>
@@ -114,8 +115,8 @@ std::string k1(const std::vector<double>& k, std::size_t n) {
 void joint(std::ostringstream& o, const sim::JointSpec& j, bool mujoco) {
   o << "    - ";
   if (mujoco) o << "mujoco_joint: " << quote(j.mujoco_joint) << "\n      ";
-  o << "damping: " << num(j.damping) << "\n";
-  o << "      torque_limit: " << num(j.torque_limit) << "\n";
+  o << "torque_limit: " << num(j.torque_limit) << "\n";
+  if (!std::isnan(j.damping)) o << "      damping: " << num(j.damping) << "\n";  // not given: omitted
   const auto& f = j.friction;
   o << "      friction: {model: " << friction_model(f.model) << ", Fc: " << num(f.Fc) << ", Fs: " << num(f.Fs)
     << ", v_stribeck: " << num(f.v_stribeck) << ", v_eps: " << num(f.v_eps) << ", v_band: " << num(f.v_band)

@@ -37,7 +37,7 @@ Value blame_for(const std::string& msg, const Value& root) {
       }
     }
   }
-  for (const char* key : {"plant", "trajectory", "timing", "initial"})
+  for (const char* key : {"plant", "trajectory", "timing", "initial", "uncertainty"})
     if (msg.rfind(key, 0) == 0 && r[key]) return Value(root.context(), r[key], key);
   return Value(root.context(), YAML::Node(), "");
 }

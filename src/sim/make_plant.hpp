@@ -2,6 +2,7 @@
 // MuJoCo backend (when built). Internal to snarc::sim.
 #pragma once
 
+#include <cmath>
 #include <cstddef>
 #include <memory>
 #include <sstream>
@@ -71,7 +72,7 @@ std::unique_ptr<plant::Plant<N>> make_plant(const Scenario& s, std::string& err)
     p.h_int = ps.h_int;
     for (std::size_t i = 0; i < 2; ++i) {
       const JointSpec& j = ps.joints[i];
-      p.D[i] = j.damping;
+      p.D[i] = std::isnan(j.damping) ? 0.0 : j.damping;  // not given: no link damping
       p.friction[i] = j.friction;
       p.motor[i] = j.motor;
       p.disturbance[i] = j.disturbance;

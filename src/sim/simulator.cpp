@@ -129,6 +129,15 @@ std::string check_common(const Scenario& s) {
   if (!s.q0.empty() && s.q0.size() != s.joints()) return detail::joint_msg("initial.q", s.q0.size(), s.joints());
   if (!s.qd0.empty() && s.qd0.size() != s.joints()) return detail::joint_msg("initial.qd", s.qd0.size(), s.joints());
   if (s.pwm_bits < 0 || s.pwm_bits > 16) return "plant.pwm_bits: must be 0 (off) or 1..16";
+  // Uncertainty that a mujoco plant cannot apply is an error, not a silent no-op.
+  if (s.plant.kind == PlantKind::Mujoco) {
+    if (s.uncertainty.mass > 0)
+      return "uncertainty.mass: applies to the analytic arms only (a mujoco plant's masses are the model file's)";
+    for (std::size_t i = 0; i < s.plant.joints.size(); ++i)
+      if (s.uncertainty.damping > 0 && std::isnan(s.plant.joints[i].damping))
+        return "uncertainty.damping: plant.joints[" + std::to_string(i) +
+               "].damping is not given, so the model file's damping applies and is not perturbed; give it";
+  }
   return "";
 }
 

@@ -2,6 +2,7 @@
 // joint_defaults and base: overlay, errors carry file, line and field path.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -11,6 +12,7 @@
 #include <string>
 
 #include "snarc/io/scenario_io.hpp"
+#include "snarc/sim/simulator.hpp"
 #include "test_config.hpp"
 
 namespace {
@@ -82,7 +84,7 @@ TEST(Loader, DefaultsFilled) {
   EXPECT_EQ(s.plant.h_int, def.plant.h_int);
   ASSERT_EQ(s.joints(), 2u);
   const sim::JointSpec j{};
-  EXPECT_EQ(s.plant.joints[1].damping, j.damping);
+  EXPECT_TRUE(std::isnan(s.plant.joints[1].damping) && std::isnan(j.damping));  // not given
   EXPECT_EQ(s.plant.joints[1].motor.u_max, j.motor.u_max);
   EXPECT_EQ(s.plant.joints[0].encoder.counts_per_rev, j.encoder.counts_per_rev);
   EXPECT_EQ(s.q0, (std::vector<double>{0.0, 0.0}));
@@ -192,6 +194,48 @@ TEST(Loader, MujocoModelRelativeToScenario) {
   EXPECT_EQ(dump_scenario(load_scenario_text(d, "d.yaml")), d);
   fs::remove_all(dir);
 }
+
+// A mujoco joint without damping keeps the model's (NaN, omitted by dump); the uncertainty a
+// mujoco plant cannot apply is an error naming the field, not a silent no-op.
+TEST(Loader, MujocoDampingNotGivenAndUncertainty) {
+  const std::string base = "plant:\n  kind: mujoco\n  model: " + std::string(SNARC_IO_SOURCE_DIR) +
+                           "/models/scara2.xml\n  joints: [{mujoco_joint: joint1}, {mujoco_joint: joint2, damping: 0.5}]\n"
+                           "controllers: [{name: c}]\n";
+  const sim::Scenario s = load_scenario_text(base, "m.yaml");
+  EXPECT_TRUE(std::isnan(s.plant.joints[0].damping));
+  EXPECT_EQ(s.plant.joints[1].damping, 0.5);
+  const std::string d = dump_scenario(s);
+  EXPECT_EQ(dump_scenario(load_scenario_text(d, "d.yaml")), d);
+  EXPECT_TRUE(std::isnan(load_scenario_text(d, "d.yaml").plant.joints[0].damping));
+  const ScenarioError ed = error_of(base + "uncertainty: {damping: 0.1}\n");
+  EXPECT_NE(std::string(ed.what()).find("uncertainty.damping: plant.joints[0].damping is not given"), std::string::npos)
+      << ed.what();
+  EXPECT_GT(ed.line(), 0);
+  const ScenarioError em = error_of(base + "uncertainty: {mass: 0.1}\n");
+  EXPECT_NE(std::string(em.what()).find("uncertainty.mass: applies to the analytic arms only"), std::string::npos)
+      << em.what();
+  // With every damping given, the damping spread is accepted.
+  EXPECT_NO_THROW((void)load_scenario_text(base + "uncertainty: {damping: 0.1}\n", "m.yaml",
+                                           {"plant.joints[0].damping=0.2"}));
+}
 #endif
+
+// An analytic joint without damping: NaN in the scenario, no link damping in the plant, the
+// same run as an explicit 0 (bit for bit).
+TEST(Loader, AnalyticDampingNotGivenIsZero) {
+  const std::string text =
+      "timing: {duration: 0.5, final_window: 0.2}\nplant:\n  joints: [{}, {damping: 0}]\ncontrollers: [{name: c}]\n";
+  const sim::Scenario a = load_scenario_text(text, "a.yaml");
+  EXPECT_TRUE(std::isnan(a.plant.joints[0].damping));
+  EXPECT_EQ(dump_scenario(load_scenario_text(dump_scenario(a), "d.yaml")), dump_scenario(a));
+  const sim::Scenario b = load_scenario_text(text, "b.yaml", {"plant.joints[0].damping=0"});
+  const auto ra = sim::simulate(a, 0), rb = sim::simulate(b, 0);
+  ASSERT_TRUE(ra.completed);
+  ASSERT_EQ(ra.joints.size(), 2u);
+  for (std::size_t i = 0; i < 2; ++i) {
+    EXPECT_EQ(ra.joints[i].rms_e, rb.joints[i].rms_e);
+    EXPECT_EQ(ra.joints[i].e_f, rb.joints[i].e_f);
+  }
+}
 
 }  // namespace

@@ -257,6 +257,16 @@ TEST(MujocoArm6, MotorsSetArmature) {
   EXPECT_GT(arm.applied_torque()[0], 0.0);
 }
 
+// A drive without damping (NaN) keeps the model file's joint damping; a given one replaces it
+// (arm6.xml: damping 5.801822 ... 0.215823 in the file; no motor, so nothing is added).
+TEST(MujocoArm6, DampingNotGivenKeepsTheFilesValue) {
+  const double file[6] = {5.801822, 9.496869, 3.980426, 0.411645, 0.427283, 0.215823};
+  sm::MujocoPlantParams p = bare_params(kModels + "/arm6.xml", 6);
+  p.joints[2].damping = 1.25;
+  sm::MujocoPlant<6> arm(p);
+  for (int k = 0; k < 6; ++k) EXPECT_DOUBLE_EQ(arm.sim().model()->dof_damping[k], k == 2 ? 1.25 : file[k]) << k;
+}
+
 // (d) Two instances interleaved give bit-identical results to separate runs.
 TEST(MujocoPlant, InstancesAreIndependent) {
   const sp::AnalyticPlant2Params a;

@@ -5,6 +5,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -21,7 +22,9 @@ namespace snarc::sim {
 /// One joint's drive train and sensor.
 struct JointSpec {
   std::string mujoco_joint;                 ///< joint name in the MuJoCo model (mujoco plants)
-  double damping = 0.0;                     ///< link viscous damping D_ii, N m s/rad
+  /// Link viscous damping D_ii, N m s/rad. Not given (NaN): 0 for the analytic arms, the
+  /// model file's joint damping for mujoco plants.
+  double damping = std::numeric_limits<double>::quiet_NaN();
   plant::FrictionParams friction{};         ///< dry friction at the link
   plant::DcMotorParams motor{};             ///< geared DC motor (u_max is the voltage limit)
   plant::DisturbanceParams disturbance{};   ///< external torque tau_d(t)
@@ -116,9 +119,9 @@ struct ControllerSpec {
 /// Parameter uncertainty for Monte Carlo studies: each run draws every listed quantity
 /// uniformly within +-rel of its nominal value (a fraction), per joint and independently.
 struct UncertaintySpec {
-  double mass = 0.0;          ///< link masses and inertias (analytic arms)
+  double mass = 0.0;          ///< link masses and inertias (analytic arms only)
   double friction = 0.0;      ///< Coulomb and static friction levels
-  double damping = 0.0;       ///< viscous damping
+  double damping = 0.0;       ///< viscous damping (mujoco plants: only where it is given)
   double motor = 0.0;         ///< Kt, Kb, R of each motor
   double initial_q = 0.0;     ///< rad, absolute: added to q0 uniformly in +-initial_q
   double disturbance = 0.0;   ///< scales every disturbance amplitude by 1 +- this
