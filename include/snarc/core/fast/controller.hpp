@@ -12,7 +12,9 @@
 //   - the rest (observer, errors, feedback, alpha_hat) is float, as in the exact controller;
 //   - a W_hat update larger than twice the bound in one step (|Ts Gamma_i r_i| > 2 wbar_i) is
 //     clipped to it (counted in gain_clip_count()); the row-ball projection rounds inwards by
-//     <= 2^-20 relative (the exact controller by 4 eps); the sigma cap engages <= 2^-20 early.
+//     <= 2^-20 relative (the exact controller by 4 eps); the sigma cap engages <= 2^-20 early
+//     (earlier still near the Q30 resolution of ||sigma||^2, which is rounded up) and scales
+//     the output and the update gains rather than each sigma_k.
 // The certificate is the exact controller's: |u_i| <= certificate().bound[i] for any input.
 // No heap, no exceptions, no I/O; bounded work per step.
 #pragma once
