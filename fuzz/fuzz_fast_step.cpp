@@ -6,8 +6,8 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
-#include <cstring>
 
+#include "fuzz_input.hpp"
 #include "snarc/core/fast/controller.hpp"
 
 namespace {
@@ -39,15 +39,6 @@ Params make_params(std::uint8_t variant) {
   return p;
 }
 
-float take(const std::uint8_t*& d, std::size_t& n) {
-  float v = 0;
-  if (n >= sizeof v) {
-    std::memcpy(&v, d, sizeof v);
-    d += sizeof v;
-    n -= sizeof v;
-  }
-  return v;
-}
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
@@ -59,13 +50,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (!snarc::core::ok(c.configure(p))) std::abort();  // the fixed configurations are valid
   const auto cert = c.certificate();
   if (!cert.bounded) std::abort();
-  c.reset({take(data, size), take(data, size)});
+  const float q0 = snarc::fuzz::take<float>(data, size);
+  c.reset({q0, snarc::fuzz::take<float>(data, size)});
   snarc::core::Vec<float, 2> u{};
-  while (size >= 9 * sizeof(float)) {
-    const float t = take(data, size), ts = take(data, size);
-    const snarc::core::Vec<float, 2> q{take(data, size), take(data, size)}, qd{take(data, size), take(data, size)};
-    const snarc::core::Vec<float, 2> qdv{take(data, size), 0.0f}, qdd{take(data, size), 0.0f};
-    (void)c.step(t, ts, q, qd, qdv, qdd, u);
+  snarc::fuzz::Sample<float> s;
+  while (snarc::fuzz::next_sample(data, size, s)) {
+    (void)c.step(s.t, s.ts, s.q, s.q_d, s.qd_d, s.qdd_d, u);
     for (int i = 0; i < 2; ++i)
       if (!std::isfinite(u[i]) || std::fabs(u[i]) > cert.bound[i]) std::abort();
     if (!(c.alpha_hat() >= 0.0f && c.alpha_hat() <= p.alpha_bar)) std::abort();

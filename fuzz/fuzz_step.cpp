@@ -4,8 +4,8 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
-#include <cstring>
 
+#include "fuzz_input.hpp"
 #include "snarc/core/snarc.hpp"
 
 namespace {
@@ -31,15 +31,6 @@ Params make_params(std::uint8_t variant) {
   return p;
 }
 
-double take(const std::uint8_t*& d, std::size_t& n) {
-  double v = 0;
-  if (n >= sizeof v) {
-    std::memcpy(&v, d, sizeof v);
-    d += sizeof v;
-    n -= sizeof v;
-  }
-  return v;
-}
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
@@ -50,13 +41,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   snarc::core::Controller<double, 2, 8> c;
   if (!snarc::core::ok(c.configure(p))) std::abort();  // the fixed configurations are valid
   const auto cert = c.certificate();
-  c.reset({take(data, size), take(data, size)});
+  const double q0 = snarc::fuzz::take<double>(data, size);
+  c.reset({q0, snarc::fuzz::take<double>(data, size)});
   snarc::core::Vec<double, 2> u{};
-  while (size >= 9 * sizeof(double)) {
-    const double t = take(data, size), ts = take(data, size);
-    const snarc::core::Vec<double, 2> q{take(data, size), take(data, size)}, qd{take(data, size), take(data, size)};
-    const snarc::core::Vec<double, 2> qdv{take(data, size), 0.0}, qdd{take(data, size), 0.0};
-    (void)c.step(t, ts, q, qd, qdv, qdd, u);
+  snarc::fuzz::Sample<double> s;
+  while (snarc::fuzz::next_sample(data, size, s)) {
+    (void)c.step(s.t, s.ts, s.q, s.q_d, s.qd_d, s.qdd_d, u);
     for (int i = 0; i < 2; ++i) {
       const double bound = cert.bounded ? cert.bound[i] : p.output_limit[i];
       if (!std::isfinite(u[i]) || std::fabs(u[i]) > bound) std::abort();
