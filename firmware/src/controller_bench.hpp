@@ -72,14 +72,21 @@ bool run_and_report(C& ctrl, core::ControllerParams<Scalar, kN, L>& params, cons
   return ok;
 }
 
+/// What a whole-path sweep varies: nothing (the scenario's parameters), the sigma cap acting in
+/// every step, or the row-ball weight set instead of the scenario's box.
+enum class Sweep { Path, Cap, RowBall };
+
 /// The fast step at every `stride`-th sample (1 ms) of one whole period of the path, the
 /// measurement alternating in blocks of 64 samples between 2 mrad and 0.12 rad off the
 /// reference: the error, observer and feedback saturations then run both their linear and
-/// their tanh branch, and W_hat reaches its bound. With `cap`, sup ||sigma||_2 and _1 are
-/// lowered to a quarter of the design values, so the sigma cap acts in every step. Prints
-/// "fast.<path|cap>.l<L>: mean .. max .. active max .. of L caps ..."; false if a step failed.
+/// their tanh branch, and W_hat reaches its bound. Sweep::Cap lowers sup ||sigma||_2 and _1
+/// to a quarter of the design values, so the sigma cap acts in every step; Sweep::RowBall
+/// projects W_hat onto row balls of the same radius (norms kept, a rescale when outside).
+/// Prints "fast.<path|cap|rowball>.l<L>: mean .. max .. active max .. of L caps .. steps ..";
+/// false if a step failed.
 template <std::size_t L>
-bool sweep_and_report(FastController<L>& ctrl, core::ControllerParams<Scalar, kN, L>& params, bool cap, int stride) {
+bool sweep_and_report(FastController<L>& ctrl, core::ControllerParams<Scalar, kN, L>& params, Sweep sweep, int stride) {
+  const bool cap = sweep == Sweep::Cap;
   constexpr double kTs = 1e-3;
   const Figure8 ref{};
   if (!core::ok(make_params<L>(ref, params))) return false;
@@ -87,6 +94,7 @@ bool sweep_and_report(FastController<L>& ctrl, core::ControllerParams<Scalar, kN
     params.sigma_sup = params.effective_sigma_sup() * Scalar(0.25);
     params.sigma_sup1 = params.effective_sigma_sup1() * Scalar(0.25);
   }
+  if (sweep == Sweep::RowBall) params.weight_set.kind = core::WeightSetKind::RowBall;
   if (!core::ok(ctrl.configure(params))) return false;
   ScalarReference r;
   (void)reference_at(ref, 0.0, r);
@@ -112,7 +120,7 @@ bool sweep_and_report(FastController<L>& ctrl, core::ControllerParams<Scalar, kN
     worst = n > worst ? n : worst;
     active_max = ctrl.active_count() > active_max ? ctrl.active_count() : active_max;
   }
-  Line{}.str(cap ? "fast.cap.l" : "fast.path.l").num(L).str(": mean ").fixed(static_cast<double>(sum) / static_cast<double>(count), 1)
+  Line{}.str(cap ? "fast.cap.l" : (sweep == Sweep::RowBall ? "fast.rowball.l" : "fast.path.l")).num(L).str(": mean ").fixed(static_cast<double>(sum) / static_cast<double>(count), 1)
       .str(" max ").num(worst).str(" active max ").num(static_cast<std::int64_t>(active_max)).str(" of ").num(L)
       .str(" caps ").num(static_cast<std::int64_t>(ctrl.sigma_cap_count())).str(" steps ").num(static_cast<std::int64_t>(count)).emit();
   return ok;

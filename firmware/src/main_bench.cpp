@@ -43,11 +43,15 @@ extern "C" int app_main() {
   steps_ok = controller_bench::run_and_report<32>(g_f32, g_p32, "fast.") && steps_ok;
   steps_ok = controller_bench::run_and_report<64>(g_f64, g_p64, "fast.") && steps_ok;
   // The fast step over the whole path with large errors, then with the sigma cap acting.
-  steps_ok = controller_bench::sweep_and_report<16>(g_f16, g_p16, false, 1) && steps_ok;
-  steps_ok = controller_bench::sweep_and_report<32>(g_f32, g_p32, false, 1) && steps_ok;
-  steps_ok = controller_bench::sweep_and_report<64>(g_f64, g_p64, false, 1) && steps_ok;
-  steps_ok = controller_bench::sweep_and_report<32>(g_f32, g_p32, true, 4) && steps_ok;
-  steps_ok = controller_bench::sweep_and_report<64>(g_f64, g_p64, true, 4) && steps_ok;
+  // (and with the row-ball weight set, for comparison).
+  using controller_bench::Sweep;
+  steps_ok = controller_bench::sweep_and_report<16>(g_f16, g_p16, Sweep::Path, 1) && steps_ok;
+  steps_ok = controller_bench::sweep_and_report<32>(g_f32, g_p32, Sweep::Path, 1) && steps_ok;
+  steps_ok = controller_bench::sweep_and_report<64>(g_f64, g_p64, Sweep::Path, 1) && steps_ok;
+  steps_ok = controller_bench::sweep_and_report<32>(g_f32, g_p32, Sweep::Cap, 4) && steps_ok;
+  steps_ok = controller_bench::sweep_and_report<64>(g_f64, g_p64, Sweep::Cap, 4) && steps_ok;
+  steps_ok = controller_bench::sweep_and_report<32>(g_f32, g_p32, Sweep::RowBall, 4) && steps_ok;
+  steps_ok = controller_bench::sweep_and_report<64>(g_f64, g_p64, Sweep::RowBall, 4) && steps_ok;
   // The reference per sample: double IK against the table.
   steps_ok = reference_bench::run_and_report(g_ref_table) && steps_ok;
   const bool ok = calibrated && steps_ok;

@@ -384,7 +384,7 @@ class Controller {
     const std::uint64_t r2 = std::uint64_t{1} << (2 * kWq);
     const std::size_t cols = rbf_.count();
     auto cq = static_cast<std::uint32_t>(
-        fx::to_fixed((1.0f - 0x1p-21f) / std::sqrt(fx::to_float(n2, 2 * kWq)), 30, 1 << 30));
+        fx::to_fixed((1.0f - 0x1p-21f) * rsqrt_fast(fx::to_float(n2, 2 * kWq)), 30, 1 << 30));
     for (int attempt = 0; attempt < 8; ++attempt) {
       std::uint64_t total = 0;
       for (std::size_t i = i0; i < i1; ++i) {
