@@ -7,6 +7,7 @@
 #include "instr_count.hpp"
 #include "line.hpp"
 #include "snarc/core/fast/fixed.hpp"
+#include "snarc/core/fast/fixed_saturation.hpp"
 
 namespace snarc::fw::libm_bench {
 namespace {
@@ -30,6 +31,9 @@ __attribute__((noinline)) void call_sqrtf(void*) { g_yf = std::sqrt(g_xf * g_xf)
 __attribute__((noinline)) void call_fmul(void*) { g_yf = g_xf * g_xf; }
 __attribute__((noinline)) void call_fadd(void*) { g_yf = g_xf + g_af; }
 __attribute__((noinline)) void call_tanh_fast(void*) { g_yf = core::fast::tanh_fast(g_xf); }
+// (29) with M = 2, L = 0.1: every argument of the sweep but |x| <= 0.1 is in its tanh branch.
+const core::fast::FastSaturation g_sat = core::fast::FastSaturation::from({core::SaturationKind::LinearTanh, 2.0f, 0.1f});
+__attribute__((noinline)) void call_sat_fast(void*) { g_yf = g_sat.value(g_xf); }
 
 // Mean and max over the sweep, minus the volatile load/store measured by call_load_store.
 void sweep(const char* name, void (*fn)(void*), std::uint32_t base) {
@@ -64,6 +68,7 @@ void run_and_report() {
   sweep("fadd", call_fadd, base);
   sweep("sqrtf_of_square", call_sqrtf, base);
   sweep("tanh_fast", call_tanh_fast, base);
+  sweep("saturation_fast", call_sat_fast, base);
 }
 
 }  // namespace snarc::fw::libm_bench
