@@ -73,8 +73,7 @@ class Controller {
     gamma_alpha_ = p.gamma_alpha;
     nu_ = p.nu;
     gamma_d_ = p.gamma_d;
-    inv_gamma0_ = 1.0f / p.gamma_d.gamma0;
-    nu_inv_gamma0_ = p.nu * inv_gamma0_;
+    nu_inv_gamma0_ = p.nu * (1.0f / p.gamma_d.gamma0);
     gamma_varies_ = p.gamma_d.tau > 0.0f;
     inv_tau_ = gamma_varies_ ? 1.0f / p.gamma_d.tau : 0.0f;
     ts_bits_ = 0;  // the products with Ts are recomputed at the next step
@@ -86,9 +85,7 @@ class Controller {
     max_ts_bits_ = fx::bits(p.safety.max_sample_period);
     hold_limit_ = p.safety.hold_limit;
     // Sigma caps in Q30 with margins for the floor in s2 and the rounding of the scale.
-    cap2_ = p.effective_sigma_sup();
-    cap1_ = p.effective_sigma_sup1();
-    const double c2 = static_cast<double>(cap2_), c1 = static_cast<double>(cap1_);
+    const double c2 = static_cast<double>(p.effective_sigma_sup()), c1 = static_cast<double>(p.effective_sigma_sup1());
     // s2 is rounded up (sum2), so comparing it with the cap errs on the safe side.
     cap2_q_ = static_cast<std::uint64_t>(std::floor(c2 * c2 * 0x1p30 * (1.0 - 0x1p-21)));
     cap1_q_ = static_cast<std::uint64_t>(std::floor(c1 * 0x1p30 * (1.0 - 0x1p-21)));
@@ -365,7 +362,7 @@ class Controller {
     return s;
   }
 
-  // Projection onto the row balls or the Frobenius ball (Box is done in update_row).
+  // Projection onto the row balls or the Frobenius ball (Box is done in network_and_update).
   void project() {
     const std::uint64_t r2 = std::uint64_t{1} << (2 * kWq);
     if (ws_kind_ == WeightSetKind::RowBall) {
@@ -410,13 +407,12 @@ class Controller {
   bool k1_diag_ = true;
   Vec<float, N> lambda_{}, kd_lambda_{}, out_lim_{}, ws_scale_{}, gw_to_fix_{};
   std::array<std::uint32_t, N> out_lim_bits_{};
-  float kd_ = 0.0f, gamma_alpha_ = 0.0f, nu_ = 0.0f, inv_gamma0_ = 1.0f, alpha_bar_ = 1.0f, alpha0_ = 0.0f;
+  float kd_ = 0.0f, gamma_alpha_ = 0.0f, nu_ = 0.0f, alpha_bar_ = 1.0f, alpha0_ = 0.0f;
   float nu_inv_gamma0_ = 0.0f, inv_tau_ = 0.0f;
   bool gamma_varies_ = false;
   GammaD<float> gamma_d_{};
   WeightSetKind ws_kind_ = WeightSetKind::RowBall;
   std::uint32_t input_lim_bits_ = 0, jump_bits_ = 0, max_ts_bits_ = 0, hold_limit_ = 0;
-  float cap2_ = 0.0f, cap1_ = 0.0f;
   std::uint64_t cap2_q_ = 0, cap1_q_ = 0;
   float cap2_low_ = 0.0f, cap1_low_ = 0.0f;  ///< the sups lowered by 2^-20
   Certificate<float, N> cert_{};
