@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <type_traits>
 
 #include "board.hpp"
 #include "control_setup.hpp"
@@ -26,6 +27,14 @@ namespace snarc::fw {
 inline constexpr bool kUseReferenceTable = SNARC_FW_REF_TABLE != 0;
 /// Pieces of the tabulated reference per period (12 KB of float coefficients for N = 2).
 inline constexpr std::size_t kReferenceKnots = 256;
+/// The loop's table, or nothing (no RAM) when the loop evaluates the double reference; the
+/// stand-in's functions are never called (the loop tests kUseReferenceTable first).
+struct NoReferenceTable {
+  bool build(const Figure8&, double) { return false; }
+  void at_sample(std::uint64_t, ScalarReference&) const {}
+};
+using LoopReferenceTable =
+    std::conditional_t<kUseReferenceTable, ReferenceTable<kReferenceKnots>, NoReferenceTable>;
 
 // The firmware's hardware constants must be the scenario's (generated/fw_scenario.hpp).
 static_assert(hw::kCountsPerRev == scenario::kCountsPerRev[0] && hw::kCountsPerRev == scenario::kCountsPerRev[1],
@@ -67,7 +76,9 @@ class ControlLoop {
     core::ControllerParams<Scalar, kN, L> params{};
     if (core::Status s = make_params<L>(ref_, params); !core::ok(s)) return s;
     if (core::Status s = ctrl_.configure(params); !core::ok(s)) return s;
-    if (kUseReferenceTable && !table_.build(ref_, hw::kSamplePeriod)) return core::Status::InputOutOfRange;
+    if constexpr (kUseReferenceTable) {
+      if (!table_.build(ref_, hw::kSamplePeriod)) return core::Status::InputOutOfRange;
+    }
     ScalarReference r0;
     if (!reference_at(ref_, 0.0, r0)) return core::Status::InputOutOfRange;
     for (std::size_t i = 0; i < kN; ++i) {
@@ -146,7 +157,7 @@ class ControlLoop {
 
  private:
   Figure8 ref_;
-  ReferenceTable<kReferenceKnots> table_{};
+  [[no_unique_address]] LoopReferenceTable table_{};
   std::uint32_t samples_;
   Indices<kN> indices_;
   C ctrl_{};
