@@ -4,7 +4,9 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <functional>
 #include <iostream>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -15,6 +17,7 @@
 #include "guard.hpp"
 #include "output_dir.hpp"
 #include "preflight.hpp"
+#include "series_output.hpp"
 #include "snarc/io/scenario_io.hpp"
 #include "snarc/report/report.hpp"
 #include "snarc/report/stdout_table.hpp"
@@ -25,25 +28,24 @@ namespace snarc::app {
 namespace {
 
 // The names a run output uses besides the figures (checked against the folder up front).
-std::vector<std::string> output_names(const sim::Scenario& s) {
+std::vector<std::string> output_names(const sim::Scenario& s, const SeriesOptions& so) {
   std::vector<std::string> n{"indices.json", "table.md", "scenario.yaml", "report.html"};
-  for (const auto& c : s.controllers) n.push_back("series_" + c.name + ".csv");
+  if (so.mode != SeriesOptions::Mode::None)
+    for (const auto& c : s.controllers) n.push_back(series_file_name(c.name, so));
   return n;
 }
 
 int stage_and_commit(OutputDir& out, const sim::Scenario& s, const std::vector<sim::RunResult>& runs);
 
-// Every output file into the staging folder, then into place. Returns an exit code; the
-// message says which output the folder holds.
-int write_outputs(const std::string& dir, const sim::Scenario& s, const std::vector<sim::RunResult>& runs) {
-  const SignalDefer defer;
-  OutputDir out(dir, output_names(s));
+// Every other output file into the staging folder (the series are there already), then into
+// place. Returns an exit code; the message says which output the folder holds.
+int write_outputs(OutputDir& out, const sim::Scenario& s, const std::vector<sim::RunResult>& runs) {
   try {
     return stage_and_commit(out, s, runs);
   } catch (const std::exception& e) {
     // Before the commit point nothing in dir changed; commit's own errors say where things are.
     if (out.committing()) throw;
-    throw std::runtime_error(std::string(e.what()) + "; nothing replaced: " + dir + " holds the output it had before");
+    throw std::runtime_error(std::string(e.what()) + "; nothing replaced: " + out.target() + " holds the output it had before");
   }
 }
 
@@ -52,11 +54,8 @@ int stage_and_commit(OutputDir& out, const sim::Scenario& s, const std::vector<s
   out.write("indices.json", report::indices_json(s, runs));
   out.write("table.md", report::markdown_table(s, runs));
   out.write("scenario.yaml", io::dump_scenario(s));
-  // Series row by row: the CSV text is never held whole in memory.
-  for (const auto& r : runs) {
-    const std::string name = "series_" + r.controller + ".csv";
-    out.write_with(name, [&](std::FILE* f) { return report::write_series_csv_to(f, r, s.plant.motors_enabled ? "V" : "N m"); });
-  }
+  // The series were streamed into the staging folder during the run (SeriesOutput); the
+  // runs hold only their decimated copies, which the figures and report.html draw.
   // Figures: a missing plotting tool is a stated skip; a failed figure is an error.
   const report::FigureResult fig = report::make_figures(out.path(), s, runs);
   const bool figure_interrupted = fig.signal == SIGINT || fig.signal == SIGTERM;
@@ -83,21 +82,40 @@ int stage_and_commit(OutputDir& out, const sim::Scenario& s, const std::vector<s
 
 }  // namespace
 
-int simulate_and_report(const sim::Scenario& s, const std::string& out_dir) {
+int simulate_and_report(const sim::Scenario& s, const std::string& out_dir, const Options& o) {
+  const SeriesOptions so = parse_series_options(o.series, o.series_format, o.series_precision);
+  const std::vector<std::string> names = output_names(s, so);
   // Fail on an unusable -o, a too large output or too little disk before spending time simulating.
   if (!out_dir.empty()) {
-    OutputDir::check_target(out_dir, output_names(s));
-    preflight_output(s, out_dir);
+    OutputDir::check_target(out_dir, names);
+    preflight_output(s, out_dir, estimate_series_bytes(s, so));
   }
   print_model_notes(s, std::cerr);
 
   // Progress only for a person watching a terminal. Signals stop at a sample boundary.
   const SignalDefer defer;
+  // The output is staged as soon as the first run starts (the scenario builds by then): the
+  // series stream into it as they are produced, so memory stays flat in the run's duration.
+  std::unique_ptr<OutputDir> out;
+  const auto staging = [&]() -> std::string {
+    if (!out) out = std::make_unique<OutputDir>(out_dir, names);
+    return out->path();
+  };
+  SeriesOutput sink(s, so, out_dir.empty() ? std::function<std::string()>() : std::function<std::string()>(staging));
   sim::RunOptions opt;
   opt.stop = &stop_flag();
+  opt.record_series = false;
+  opt.sink = &sink;
   const bool tty = isatty(2) != 0;
   if (tty) opt.progress = [](double f) { std::fprintf(stderr, "\rsimulating %3.0f%%", 100.0 * f); };
-  const std::vector<sim::RunResult> runs = sim::simulate_all(s, opt);
+  std::vector<sim::RunResult> runs;
+  try {
+    runs = sim::simulate_all(s, opt);
+  } catch (const std::runtime_error& e) {
+    // A failed series write: the staging goes with `out`, the folder keeps its old output.
+    if (!out) throw;
+    throw std::runtime_error(std::string(e.what()) + "; nothing replaced: " + out_dir + " holds the output it had before");
+  }
   if (tty) std::fprintf(stderr, "\r               \r");
   if (stop_flag().load()) {
     double t = 0;
@@ -111,7 +129,8 @@ int simulate_and_report(const sim::Scenario& s, const std::string& out_dir) {
   // Within 100 columns for any joint count; the full Table I layout goes to table.md.
   std::cout << report::stdout_table(s, runs) << std::flush;
   if (!out_dir.empty()) {
-    const int code = write_outputs(out_dir, s, runs);
+    staging();
+    const int code = write_outputs(*out, s, runs);
     if (code != kOk) return code;
   }
 
@@ -143,7 +162,7 @@ int cmd_run(const Options& o) {
     }
     s.controllers = keep;
   }
-  return simulate_and_report(s, o.out_dir);
+  return simulate_and_report(s, o.out_dir, o);
 }
 
 int cmd_compare(const Options& o) {
@@ -157,7 +176,7 @@ int cmd_compare(const Options& o) {
     }
     return kOk;
   }
-  return simulate_and_report(load(o), o.out_dir);
+  return simulate_and_report(load(o), o.out_dir, o);
 }
 
 }  // namespace snarc::app

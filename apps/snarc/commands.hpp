@@ -37,6 +37,9 @@ struct Options {
   long long draws = 0;                ///< sweep --draws per cell
   std::string heatmap;                ///< sweep --heatmap AXIS1,AXIS2,INDEX
   bool force = false;                 ///< sweep --force: more than the maximum of cells
+  std::string series = "full";        ///< run/compare --series full|every=K|none
+  std::string series_format = "csv.gz";  ///< run/compare --series-format csv|csv.gz
+  std::string series_precision = "resolution";  ///< run/compare --series-precision resolution|exact|1..17
 };
 
 /// Loads the scenario named by o (file, "builtin:<name>" or "" for the built-in one).
@@ -59,7 +62,8 @@ sim::Scenario load_model_scenario(const Options& o, std::string* text, bool refu
 void print_model_notes(const sim::Scenario& s, std::ostream& err);
 int cmd_sweep(const Options& o);       ///< snarc sweep
 
-/// Simulates s, prints the table, writes -o output; the exit code.
-int simulate_and_report(const sim::Scenario& s, const std::string& out_dir);
+/// Simulates s, prints the table, writes -o output; the exit code. The series options are
+/// o.series, o.series_format, o.series_precision (apps/snarc/series_output.hpp).
+int simulate_and_report(const sim::Scenario& s, const std::string& out_dir, const Options& o);
 
 }  // namespace snarc::app

@@ -26,6 +26,14 @@ void add_sets(CLI::App* c, Options& o) {
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
 }
 
+// --series, --series-format, --series-precision (run and compare; checked in series_output.cpp).
+void add_series_options(CLI::App* c, Options& o) {
+  c->add_option("--series", o.series, "Series files: full, every=K (every K-th sample) or none (default full)");
+  c->add_option("--series-format", o.series_format, "Series file format: csv or csv.gz (default csv.gz)");
+  c->add_option("--series-precision", o.series_precision,
+                "Series digits: resolution (each column to its resolution, docs/outputs.md), exact, or 1..17 significant");
+}
+
 // What every study verb takes besides its own options.
 void add_study_options(CLI::App* c, Options& o) {
   c->add_option("--resume", o.resume_dir, "Continue the interrupted study whose output folder is DIR (same options)");
@@ -46,6 +54,7 @@ int dispatch(int argc, char** argv) {
   run->add_option("--model", o.model, "Build the scenario from this MJCF/URDF model alone (instead of a scenario file)");
   run->add_option("--max-output", o.max_output, "Refuse an -o output estimated above this many bytes (default 4e9)")
       ->check(CLI::PositiveNumber);
+  add_series_options(run, o);
 
   auto* cmp = app.add_subcommand("compare", "Simulate every controller and compare (default: the built-in paper scenario)");
   cmp->add_option("scenario", o.scenario, "Scenario YAML file (default: builtin:paper_scara)");
@@ -54,6 +63,7 @@ int dispatch(int argc, char** argv) {
   cmp->add_flag("--list", o.list, "List the built-in scenarios");
   cmp->add_option("--model", o.model, "Build the scenario from this MJCF/URDF model alone (instead of a scenario file)");
   cmp->add_option("--max-output", o.max_output, "As for run")->check(CLI::PositiveNumber);
+  add_series_options(cmp, o);
 
   auto* show = app.add_subcommand("show", "Print the resolved scenario (every default filled in) as YAML");
   show->add_option("scenario", o.scenario, "Scenario YAML file (default: builtin:paper_scara)");

@@ -40,9 +40,10 @@ std::string mb(double bytes) {
 
 void set_max_output_bytes(double bytes) { g_max_output = bytes; }
 
-void preflight_output(const sim::Scenario& s, const std::string& dir) {
+void preflight_output(const sim::Scenario& s, const std::string& dir, double series_bytes) {
   // Series dominate; figures and JSON add about 1 MB per controller.
-  const double est = sim::estimate_work(s).series_bytes + 1e6 * static_cast<double>(s.controllers.size() + 1);
+  const double series = series_bytes >= 0 ? series_bytes : sim::estimate_work(s).series_bytes;
+  const double est = series + 1e6 * static_cast<double>(s.controllers.size() + 1);
   if (est > g_max_output)
     throw std::invalid_argument("-o " + dir + ": the output would be about " + mb(est) + ", above the ceiling of " +
                                 mb(g_max_output) + "; raise it with --max-output BYTES, or shorten timing.duration");

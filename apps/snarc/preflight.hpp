@@ -19,7 +19,8 @@ void set_max_output_bytes(double bytes);
 /// Estimates the files of a run output in dir; throws std::invalid_argument (exit 2) when
 /// they exceed the ceiling, std::runtime_error (exit 1) when the disk holding dir has less
 /// free space than the estimate plus 10 %. Both messages give the numbers and the way out.
-void preflight_output(const sim::Scenario& s, const std::string& dir);
+/// series_bytes: the series files' estimate (< 0: sim::estimate_work's full-precision CSV).
+void preflight_output(const sim::Scenario& s, const std::string& dir, double series_bytes = -1);
 
 /// kOk, or kDiverged after saying on stderr why a completed run is not a result
 /// (RunResult::verdict); a warning (mostly at the limit) is printed and keeps kOk.

@@ -1,6 +1,7 @@
 // One run's time series as CSV: a header naming each column with its unit, one line per sample.
 #include <cstdio>
 #include <string>
+#include <utility>
 #include <string_view>
 #include <vector>
 
@@ -19,31 +20,17 @@ struct Column {
   std::size_t index;
 };
 
-// Every column of the series, in the documented order.
+// Every column of the series, in the documented order (names from series_csv_header).
 std::vector<Column> columns(const sim::Series& s, std::string_view u_unit) {
   const std::size_t n = s.joints;
-  std::vector<Column> cols{{"t[s]", &s.t, 1, 0}};
-  const auto per_joint = [&](const std::string& base, const std::vector<double>& v, const std::string& unit) {
-    for (std::size_t i = 0; i < n; ++i)
-      cols.push_back({base + "_" + std::to_string(i + 1) + "[" + unit + "]", &v, n, i});
-  };
-  const std::string u(u_unit);
-  per_joint("q", s.q, "rad");
-  per_joint("q_d", s.q_d, "rad");
-  per_joint("e", s.e, "rad");
-  per_joint("q_meas", s.q_meas, "rad");
-  per_joint("q_hat", s.q_hat, "rad");
-  per_joint("q_hat_dot", s.q_hat_dot, "rad/s");
-  per_joint("u_cmd", s.u_cmd, u);
-  per_joint("u_applied", s.u_applied, u);
-  per_joint("w_norm", s.w_norm, "1");
-  cols.push_back({"alpha[1]", &s.alpha, 1, 0});
-  if (s.has_task) {
-    cols.push_back({"x[m]", &s.p, 2, 0});
-    cols.push_back({"y[m]", &s.p, 2, 1});
-    cols.push_back({"x_d[m]", &s.p_d, 2, 0});
-    cols.push_back({"y_d[m]", &s.p_d, 2, 1});
-  }
+  const std::vector<std::string> names = series_csv_header(n, s.has_task, u_unit);
+  std::vector<Column> cols{{names[0], &s.t, 1, 0}};
+  for (const std::vector<double>* v : {&s.q, &s.q_d, &s.e, &s.q_meas, &s.q_hat, &s.q_hat_dot, &s.u_cmd, &s.u_applied, &s.w_norm})
+    for (std::size_t i = 0; i < n; ++i) cols.push_back({names[cols.size()], v, n, i});
+  cols.push_back({names[cols.size()], &s.alpha, 1, 0});
+  if (s.has_task)
+    for (const std::vector<double>* v : {&s.p, &s.p_d})
+      for (std::size_t i = 0; i < 2; ++i) cols.push_back({names[cols.size()], v, 2, i});
   return cols;
 }
 
@@ -71,6 +58,20 @@ bool emit_csv(const sim::RunResult& run, std::string_view u_unit, Emit&& emit) {
 }
 
 }  // namespace
+
+std::vector<std::string> series_csv_header(std::size_t joints, bool has_task, std::string_view u_unit) {
+  std::vector<std::string> h{"t[s]"};
+  const std::string u(u_unit);
+  const std::pair<const char*, std::string> per_joint[] = {{"q", "rad"},        {"q_d", "rad"},   {"e", "rad"},
+                                                           {"q_meas", "rad"},   {"q_hat", "rad"}, {"q_hat_dot", "rad/s"},
+                                                           {"u_cmd", u},        {"u_applied", u}, {"w_norm", "1"}};
+  for (const auto& [base, unit] : per_joint)
+    for (std::size_t i = 0; i < joints; ++i) h.push_back(std::string(base) + "_" + std::to_string(i + 1) + "[" + unit + "]");
+  h.emplace_back("alpha[1]");
+  if (has_task)
+    for (const char* c : {"x[m]", "y[m]", "x_d[m]", "y_d[m]"}) h.emplace_back(c);
+  return h;
+}
 
 std::string series_csv(const sim::RunResult& run, std::string_view u_unit) {
   std::string all;

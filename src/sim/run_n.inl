@@ -187,6 +187,17 @@ RunResult run_n(const Scenario& s, std::size_t index, const RunOptions& opt) {
   detail::Internals<N> in;
   Arr<N> u{}, u_app{}, e{};
   const std::size_t progress_every = std::max<std::size_t>(1, samples / 100);
+  if (opt.sink != nullptr) {
+    SeriesLayout lay;
+    lay.controller_index = index;
+    lay.controller = cs.name;
+    lay.joints = N;
+    lay.has_task = res.has_task;
+    lay.samples = samples;
+    lay.final_start = std::min(samples, static_cast<std::size_t>(std::max(0.0, std::ceil((s.duration - s.final_window) / ts - 1e-9))));
+    lay.sample_period = ts;
+    opt.sink->begin(lay);
+  }
 
   for (std::size_t k = 0; k < samples; ++k) {
     const double t = static_cast<double>(k) * ts;
@@ -255,6 +266,19 @@ RunResult run_n(const Scenario& s, std::size_t index, const RunOptions& opt) {
         sr.p_d.insert(sr.p_d.end(), pdes.begin(), pdes.end());
       }
     }
+    // Stream: the sink gets the same sample (written to disk, decimated) as it is produced.
+    if (opt.sink != nullptr) {
+      const Arr<N> q_now = plant->q();
+      SampleRow row;
+      row.k = k;
+      row.t = t;
+      row.q = q_now.data(), row.q_d = r.q.data(), row.e = e.data(), row.q_meas = q_meas.data();
+      row.q_hat = in.q_hat.data(), row.q_hat_dot = in.q_hat_dot.data();
+      row.u_cmd = u.data(), row.u_applied = u_app.data(), row.w_norm = in.w_norm.data();
+      row.alpha = in.alpha;
+      if (res.has_task) row.p = p.data(), row.p_d = pdes.data();
+      opt.sink->row(row);
+    }
     // Integrate over the sample with the command held.
     plant->advance(t, ts, u_app);
     // A plant that could not integrate keeps its old state: that is a failed run, not a frozen arm.
@@ -300,6 +324,7 @@ RunResult run_n(const Scenario& s, std::size_t index, const RunOptions& opt) {
   res.final_samples = acc.final_samples();
   res.verdict = run_verdict(s, res, res.warning);
   res.failed = !res.completed || !res.verdict.empty();
+  if (opt.sink != nullptr) opt.sink->end(res);
   return res;
 }
 

@@ -33,3 +33,8 @@ if(TARGET snarc::studies AND MPI_CXX_FOUND AND MPIEXEC_EXECUTABLE)
   # Open MPI keeps allocations until exit: LeakSanitizer (asan preset) would flag them as ours.
   set_tests_properties(cli_mpi_identical PROPERTIES TIMEOUT 300 ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
 endif()
+# Series streamed to disk (--series, --series-format, --series-precision): flat memory, csv.gz = csv.
+find_package(ZLIB REQUIRED)
+snarc_add_test(test_series_cli SOURCES test_series_cli.cpp LIBS ZLIB::ZLIB)
+target_compile_definitions(test_series_cli PRIVATE SNARC_CLI="$<TARGET_FILE:snarc>" SNARC_CLI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(test_series_cli snarc)

@@ -26,6 +26,10 @@ std::string markdown_table(const sim::Scenario& s, const std::vector<sim::RunRes
 /// command columns ("V", or "N m" when the motors are disabled). NaN is an empty field.
 std::string series_csv(const sim::RunResult& run, std::string_view u_unit = "V");
 
+/// The header fields of series_csv for `joints` joints, in column order ("t[s]", "q_1[rad]",
+/// ..., "alpha[1]", then "x[m]", "y[m]", "x_d[m]", "y_d[m]" when has_task).
+std::vector<std::string> series_csv_header(std::size_t joints, bool has_task, std::string_view u_unit = "V");
+
 struct FigureResult {
   bool made = false;      ///< false: skipped (message says why, e.g. gnuplot not installed)
   bool failed = false;    ///< gnuplot is there but a figure could not be made (an error, not a skip)

@@ -11,6 +11,7 @@
 
 #include "snarc/sim/results.hpp"
 #include "snarc/sim/scenario.hpp"
+#include "snarc/sim/series_sink.hpp"
 
 namespace snarc::sim {
 
@@ -21,6 +22,9 @@ struct RunOptions {
   /// When set and true, the run stops at the next sample boundary (completed = false,
   /// interrupted = true); simulate_all runs no further controller. May be null.
   const std::atomic<bool>* stop = nullptr;
+  /// When set, receives every sample as the run goes (series_sink.hpp), whether or not
+  /// record_series also keeps them in RunResult::series. May be null.
+  SeriesSink* sink = nullptr;
 };
 
 /// Checks that every part of the scenario can be built: plant, trajectory inside the

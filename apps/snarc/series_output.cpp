@@ -1,0 +1,424 @@
+// Series streamed to disk as the run goes (CSV or gzip CSV) plus a bounded decimated copy for
+// the figures; see series_output.hpp.
+#include "series_output.hpp"
+
+#include <fcntl.h>
+#include <unistd.h>
+#include <zlib.h>
+
+#include <algorithm>
+#include <array>
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <limits>
+#include <stdexcept>
+
+#include "output_dir.hpp"
+#include "snarc/report/report.hpp"
+
+namespace snarc::app {
+
+namespace {
+
+constexpr double kAngleResolution = 1e-9;  // rad: angles, positions (m) alike
+constexpr int kEstimateDigits = 7;         // w_norm, alpha: float's resolution (the MCU controller's type)
+constexpr std::size_t kPiece = 1u << 20;   // bytes handed to the file at a time
+
+// Fewest decimals d (<= 12) with 10^-d <= step / 10: rounding stays below a twentieth of a step.
+int decimals_for(double step) {
+  if (!(std::isfinite(step) && step > 0)) return 9;
+  for (int d = 0; d <= 12; ++d)
+    if (std::pow(10.0, -d) <= step / 10.0 * (1 + 1e-12)) return d;
+  return 12;
+}
+
+// Fewest decimals that write every multiple of ts exactly (ts itself in d decimals), else -1.
+int exact_decimals(double ts) {
+  for (int d = 0; d <= 12; ++d) {
+    const double scaled = ts * std::pow(10.0, d);
+    if (std::fabs(scaled - std::round(scaled)) <= 1e-9 * std::max(1.0, scaled)) return d;
+  }
+  return -1;
+}
+
+// The smallest command step of the scenario: the PWM step, else the finest PWM snarc models
+// (16 bits), over the joints' limits.
+double command_step(const sim::Scenario& s) {
+  double step = INFINITY;
+  for (const auto& j : s.plant.joints) {
+    const double lim = s.plant.motors_enabled ? j.motor.u_max : j.torque_limit;
+    if (!(std::isfinite(lim) && lim > 0 && lim < 1e8)) continue;
+    const bool pwm = s.plant.motors_enabled && s.pwm_bits > 1;
+    const double counts = pwm ? std::ldexp(1.0, s.pwm_bits - 1) - 1 : std::ldexp(1.0, 15) - 1;
+    step = std::min(step, lim / counts);
+  }
+  return std::isfinite(step) ? step : 1e-5;  // no finite limit: 1e-6 V (N m) after /10
+}
+
+// One value; NaN is an empty field, infinities are inf / -inf.
+void put(std::string& out, double v, const ColumnFormat& f) {
+  if (std::isnan(v)) return;
+  if (std::isinf(v)) {
+    out += v > 0 ? "inf" : "-inf";
+    return;
+  }
+  std::array<char, 400> buf{};
+  char* const b = buf.data();
+  char* e = nullptr;
+  if (f.decimals >= 0 && std::fabs(v) < 1e15) {
+    e = std::to_chars(b, b + buf.size(), v, std::chars_format::fixed, f.decimals).ptr;
+    if (f.decimals > 0) {
+      while (e[-1] == '0') --e;
+      if (e[-1] == '.') --e;
+    }
+    if (e - b == 2 && b[0] == '-' && b[1] == '0') e = b + 1, b[0] = '0';  // "-0" after rounding
+  } else if (f.significant > 0) {
+    e = std::to_chars(b, b + buf.size(), v, std::chars_format::general, f.significant).ptr;
+  } else {
+    e = std::to_chars(b, b + buf.size(), v).ptr;
+  }
+  out.append(b, e);
+}
+
+// A file written through a temporary, checked at every step; gzip or plain.
+class SeriesFile {
+ public:
+  SeriesFile(std::string path, bool gz) : path_(std::move(path)), tmp_(path_ + ".tmp." + std::to_string(::getpid())) {
+    fd_ = ::open(tmp_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
+    if (fd_ < 0) fail("cannot create", errno);
+    if (gz) {
+      gz_ = ::gzdopen(fd_, "wb1");
+      if (gz_ == nullptr) fail("cannot start gzip on", errno != 0 ? errno : ENOMEM);
+      ::gzbuffer(gz_, 1u << 17);
+    }
+  }
+  ~SeriesFile() {
+    if (gz_ != nullptr) ::gzclose(gz_);
+    else if (fd_ >= 0) ::close(fd_);
+    if (!placed_) ::unlink(tmp_.c_str());
+  }
+  SeriesFile(const SeriesFile&) = delete;
+  SeriesFile& operator=(const SeriesFile&) = delete;
+
+  void write(const std::string& text) {
+    if (text.empty()) return;
+    if (gz_ != nullptr) {
+      errno = 0;
+      if (::gzwrite(gz_, text.data(), static_cast<unsigned>(text.size())) != static_cast<int>(text.size())) gz_fail("cannot write");
+      return;
+    }
+    std::size_t done = 0;
+    while (done < text.size()) {
+      const ssize_t n = ::write(fd_, text.data() + done, text.size() - done);
+      if (n < 0 && errno == EINTR) continue;
+      if (n <= 0) fail("cannot write", n < 0 ? errno : EIO);
+      done += static_cast<std::size_t>(n);
+    }
+  }
+
+  // Finish, flush to disk, close, rename onto the final name.
+  void place() {
+    if (gz_ != nullptr) {
+      errno = 0;
+      if (::gzflush(gz_, Z_FINISH) != Z_OK) gz_fail("cannot finish");
+    }
+    if (::fsync(fd_) != 0) fail("cannot flush", errno);
+    if (gz_ != nullptr) {
+      errno = 0;
+      const int rc = ::gzclose(gz_);
+      gz_ = nullptr;
+      fd_ = -1;
+      if (rc != Z_OK) fail("cannot close", errno != 0 ? errno : EIO);
+    } else {
+      const int rc = ::close(fd_);
+      fd_ = -1;
+      if (rc != 0) fail("cannot close", errno);
+    }
+    if (std::rename(tmp_.c_str(), path_.c_str()) != 0) fail("cannot rename the temporary onto", errno);
+    placed_ = true;
+  }
+
+ private:
+  [[noreturn]] void fail(const char* what, int err) const {
+    throw std::runtime_error(std::string("series: ") + what + " " + path_ + ": " + std::strerror(err));
+  }
+  [[noreturn]] void gz_fail(const char* what) const {
+    int zerr = Z_OK;
+    const char* msg = ::gzerror(gz_, &zerr);
+    if (zerr == Z_ERRNO || errno != 0) fail(what, errno != 0 ? errno : EIO);
+    throw std::runtime_error(std::string("series: ") + what + " " + path_ + ": zlib: " + (msg != nullptr ? msg : "error"));
+  }
+
+  std::string path_, tmp_;
+  int fd_ = -1;
+  gzFile gz_ = nullptr;
+  bool placed_ = false;
+};
+
+// The kept copy: buckets of samples, each keeping its first sample and the samples where
+// e_j, u_cmd,j reach their minimum and maximum and where the path gap is largest.
+class Keeper {
+ public:
+  void begin(const sim::SeriesLayout& lay) {
+    n_ = lay.joints;
+    task_ = lay.has_task;
+    width_ = 2 + 9 * n_ + (task_ ? 4 : 0);
+    final_start_ = lay.final_start;
+    const std::size_t slots = 2 + 4 * n_;
+    const std::size_t buckets = std::max<std::size_t>(1, kKeptRows / 2 / slots);
+    len_a_ = std::max<std::size_t>(1, (lay.final_start + buckets - 1) / buckets);
+    len_b_ = std::max<std::size_t>(1, (lay.samples - lay.final_start + buckets - 1) / buckets);
+    slot_.assign(slots, Slot{});
+    for (Slot& s : slot_) s.row.assign(width_, 0.0);
+    row_.assign(width_, 0.0);
+    kept_ = sim::Series{};
+    kept_.joints = n_;
+    kept_.has_task = task_;
+    bucket_end_ = 0;
+  }
+
+  void add(const sim::SampleRow& r) {
+    if (r.k >= bucket_end_) {
+      flush();
+      const std::size_t len = r.k < final_start_ ? len_a_ : len_b_;
+      bucket_end_ = r.k + len;
+      if (r.k < final_start_) bucket_end_ = std::min(bucket_end_, final_start_);
+    }
+    flatten(r);
+    const bool first = !slot_[0].used;
+    offer(0, first ? 1.0 : 0.0, true);
+    for (std::size_t j = 0; j < n_; ++j) {
+      offer(1 + 4 * j, -r.e[j], false);
+      offer(2 + 4 * j, r.e[j], false);
+      offer(3 + 4 * j, -r.u_cmd[j], false);
+      offer(4 + 4 * j, r.u_cmd[j], false);
+    }
+    double gap = 0;
+    if (task_) gap = std::hypot(r.p[0] - r.p_d[0], r.p[1] - r.p_d[1]);
+    else gap = n_ >= 2 ? std::hypot(r.e[0], r.e[1]) : std::fabs(r.e[0]);
+    offer(1 + 4 * n_, gap, false);
+  }
+
+  sim::Series finish() {
+    flush();
+    return std::move(kept_);
+  }
+
+ private:
+  struct Slot {
+    bool used = false;
+    std::size_t k = 0;
+    double score = 0;
+    std::vector<double> row;
+  };
+
+  void flatten(const sim::SampleRow& r) {
+    std::size_t c = 0;
+    row_[c++] = r.t;
+    row_[c++] = static_cast<double>(r.k);
+    for (const double* v : {r.q, r.q_d, r.e, r.q_meas, r.q_hat, r.q_hat_dot, r.u_cmd, r.u_applied, r.w_norm})
+      for (std::size_t j = 0; j < n_; ++j) row_[c++] = v[j];
+    row_[1] = r.alpha;  // slot 1 holds alpha; k is in Slot::k
+    if (task_)
+      for (const double* v : {r.p, r.p_d})
+        for (std::size_t j = 0; j < 2; ++j) row_[c++] = v[j];
+  }
+
+  // The slot keeps the sample with the largest finite score (the first one for `first`).
+  void offer(std::size_t i, double score, bool first) {
+    Slot& s = slot_[i];
+    if (!std::isfinite(score)) return;
+    if (first ? s.used : (s.used && !(score > s.score))) return;
+    s.used = true;
+    s.score = score;
+    s.k = current_k_;
+    std::copy(row_.begin(), row_.end(), s.row.begin());
+  }
+
+  void flush() {
+    std::vector<const Slot*> used;
+    for (const Slot& s : slot_)
+      if (s.used) used.push_back(&s);
+    std::sort(used.begin(), used.end(), [](const Slot* a, const Slot* b) { return a->k < b->k; });
+    std::size_t last = std::numeric_limits<std::size_t>::max();
+    for (const Slot* s : used) {
+      if (s->k == last) continue;
+      last = s->k;
+      append(s->row);
+    }
+    for (Slot& s : slot_) s.used = false;
+  }
+
+  void append(const std::vector<double>& row) {
+    std::size_t c = 0;
+    kept_.t.push_back(row[c++]);
+    kept_.alpha.push_back(row[c++]);
+    for (std::vector<double>* v : {&kept_.q, &kept_.q_d, &kept_.e, &kept_.q_meas, &kept_.q_hat, &kept_.q_hat_dot,
+                                   &kept_.u_cmd, &kept_.u_applied, &kept_.w_norm})
+      for (std::size_t j = 0; j < n_; ++j) v->push_back(row[c++]);
+    if (task_)
+      for (std::vector<double>* v : {&kept_.p, &kept_.p_d})
+        for (std::size_t j = 0; j < 2; ++j) v->push_back(row[c++]);
+  }
+
+ public:
+  std::size_t current_k_ = 0;
+
+ private:
+  std::size_t n_ = 0, width_ = 0, final_start_ = 0, len_a_ = 1, len_b_ = 1, bucket_end_ = 0;
+  bool task_ = false;
+  std::vector<Slot> slot_;
+  std::vector<double> row_;
+  sim::Series kept_;
+};
+
+}  // namespace
+
+SeriesOptions parse_series_options(const std::string& series, const std::string& format, const std::string& precision) {
+  SeriesOptions o;
+  const auto integer = [](const std::string& v, std::uint64_t lo, std::uint64_t hi, std::uint64_t& out) {
+    if (v.empty() || v.size() > 19 || v.find_first_not_of("0123456789") != std::string::npos) return false;
+    out = std::stoull(v);
+    return out >= lo && out <= hi;
+  };
+  if (series == "full") {
+    o.mode = SeriesOptions::Mode::Full;
+  } else if (series == "none") {
+    o.mode = SeriesOptions::Mode::None;
+  } else if (series.rfind("every=", 0) == 0 && integer(series.substr(6), 1, 1000000000ULL, o.every)) {
+    o.mode = SeriesOptions::Mode::Every;
+  } else {
+    throw std::invalid_argument("--series: found '" + series +
+                                "', allowed full, every=K (an integer K in [1, 1e9]: every K-th sample) or none");
+  }
+  if (format == "csv") o.format = SeriesOptions::Format::Csv;
+  else if (format == "csv.gz") o.format = SeriesOptions::Format::CsvGz;
+  else throw std::invalid_argument("--series-format: found '" + format + "', allowed csv or csv.gz");
+  std::uint64_t d = 0;
+  if (precision == "resolution") o.precision = SeriesOptions::Precision::Resolution;
+  else if (precision == "exact") o.precision = SeriesOptions::Precision::Exact;
+  else if (integer(precision, 1, 17, d)) o.precision = SeriesOptions::Precision::Digits, o.digits = static_cast<int>(d);
+  else
+    throw std::invalid_argument("--series-precision: found '" + precision +
+                                "', allowed resolution, exact or a number of significant digits 1..17");
+  return o;
+}
+
+std::string series_file_name(const std::string& controller, const SeriesOptions& o) {
+  return "series_" + controller + (o.format == SeriesOptions::Format::CsvGz ? ".csv.gz" : ".csv");
+}
+
+std::vector<ColumnFormat> series_column_formats(const sim::Scenario& s, const SeriesOptions& o) {
+  // Column kinds: t, q, q_d, e, q_meas, q_hat, q_hat_dot, u_cmd, u_applied, w_norm, alpha, task.
+  if (o.precision == SeriesOptions::Precision::Exact) return std::vector<ColumnFormat>(12, ColumnFormat{});
+  if (o.precision == SeriesOptions::Precision::Digits) return std::vector<ColumnFormat>(12, ColumnFormat{-1, o.digits});
+  const int angle = decimals_for(10 * kAngleResolution);
+  // Encoder angles are whole counts: a tenth of the finest count step, unless noise is added.
+  double count = INFINITY;
+  bool noise = false;
+  for (const auto& j : s.plant.joints) {
+    count = std::min(count, 6.283185307179586 / j.encoder.counts_per_rev);
+    noise = noise || j.encoder.noise_std > 0;
+  }
+  const int meas = noise || !std::isfinite(count) ? angle : std::min(angle, decimals_for(count));
+  const int velocity = decimals_for(10 * kAngleResolution / s.sample_period);
+  const int u = decimals_for(command_step(s));
+  const ColumnFormat a{angle, 0}, est{-1, kEstimateDigits};
+  return {ColumnFormat{exact_decimals(s.sample_period), 0}, a, a, a, ColumnFormat{meas, 0}, a, ColumnFormat{velocity, 0},
+          ColumnFormat{u, 0}, ColumnFormat{u, 0}, est, est, a};
+}
+
+double estimate_series_bytes(const sim::Scenario& s, const SeriesOptions& o) {
+  if (o.mode == SeriesOptions::Mode::None) return 0;
+  const double n = static_cast<double>(s.joints());
+  const double fields = 2.0 + 9.0 * n + (n == 2 ? 4.0 : 0.0);
+  const double rows = std::ceil(s.duration / s.sample_period / static_cast<double>(o.every));
+  // Bytes per field with its comma: shortest round-trip text ~12; at the resolution ~10;
+  // gzip: measured 2.5x-3x smaller on the shipped scenarios, estimated at half to stay safe.
+  const double per_field = o.precision == SeriesOptions::Precision::Exact
+                               ? 12.0
+                               : (o.precision == SeriesOptions::Precision::Digits ? o.digits + 5.0 : 10.0);
+  const double ratio = o.format == SeriesOptions::Format::CsvGz ? 0.5 : 1.0;
+  return rows * fields * per_field * ratio * static_cast<double>(s.controllers.size());
+}
+
+struct SeriesOutput::Impl {
+  const sim::Scenario& scenario;
+  SeriesOptions opt;
+  std::function<std::string()> folder;
+  std::vector<ColumnFormat> fmt;
+  std::string u_unit;
+  sim::SeriesLayout lay;
+  std::string path;
+  std::unique_ptr<SeriesFile> file;
+  std::string buf;
+  Keeper keeper;
+};
+
+SeriesOutput::SeriesOutput(const sim::Scenario& s, const SeriesOptions& o, std::function<std::string()> folder)
+    : impl_(new Impl{s, o, std::move(folder), series_column_formats(s, o), s.plant.motors_enabled ? "V" : "N m", {}, {}, nullptr, {}, {}}) {
+  if (o.mode == SeriesOptions::Mode::None) impl_->folder = nullptr;
+}
+
+SeriesOutput::~SeriesOutput() = default;
+
+void SeriesOutput::begin(const sim::SeriesLayout& layout) {
+  Impl& m = *impl_;
+  m.lay = layout;
+  m.keeper.begin(layout);
+  m.file.reset();
+  m.buf.clear();
+  if (!m.folder) return;
+  m.path = m.folder() + "/" + series_file_name(layout.controller, m.opt);
+  m.file = std::make_unique<SeriesFile>(m.path, m.opt.format == SeriesOptions::Format::CsvGz);
+  const std::vector<std::string> head = report::series_csv_header(layout.joints, layout.has_task, m.u_unit);
+  for (std::size_t c = 0; c < head.size(); ++c) m.buf += (c > 0 ? "," : "") + head[c];
+  m.buf += '\n';
+}
+
+void SeriesOutput::row(const sim::SampleRow& r) {
+  Impl& m = *impl_;
+  m.keeper.current_k_ = r.k;
+  m.keeper.add(r);
+  if (!m.file || r.k % m.opt.every != 0) return;
+  const std::size_t n = m.lay.joints;
+  std::string& b = m.buf;
+  put(b, r.t, m.fmt[0]);
+  const double* cols[] = {r.q, r.q_d, r.e, r.q_meas, r.q_hat, r.q_hat_dot, r.u_cmd, r.u_applied, r.w_norm};
+  for (std::size_t c = 0; c < 9; ++c)
+    for (std::size_t j = 0; j < n; ++j) {
+      b.push_back(',');
+      put(b, cols[c][j], m.fmt[1 + c]);
+    }
+  b.push_back(',');
+  put(b, r.alpha, m.fmt[10]);
+  if (r.p != nullptr)
+    for (const double* v : {r.p, r.p_d})
+      for (std::size_t j = 0; j < 2; ++j) {
+        b.push_back(',');
+        put(b, v[j], m.fmt[11]);
+      }
+  b.push_back('\n');
+  if (b.size() >= kPiece) {
+    m.file->write(b);
+    b.clear();
+  }
+}
+
+void SeriesOutput::end(sim::RunResult& result) {
+  Impl& m = *impl_;
+  result.series = m.keeper.finish();
+  if (!m.file) return;
+  m.file->write(m.buf);
+  m.buf.clear();
+  m.buf.shrink_to_fit();
+  m.file->place();
+  m.file.reset();
+  files_.push_back(m.path);
+  test_kill_point();
+}
+
+}  // namespace snarc::app

@@ -1,0 +1,221 @@
+// The series of `snarc run` / `snarc compare` (apps/snarc/series_output.cpp): streamed to disk
+// so that peak memory stays flat in the run's duration; csv.gz holds the same rows as csv;
+// the default precision keeps each column within its stated resolution; --series none and
+// every=K change the series only (indices.json identical); bad option values exit 2.
+#include <gtest/gtest.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+#include <zlib.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "cli_runner.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using snarc::test::run_cli;
+using snarc::test::scratch;
+using snarc::test::slurp;
+
+const std::string kPaper = std::string(SNARC_CLI_SOURCE_DIR) + "/scenarios/paper_scara.yaml";
+const std::string kShort = " --set timing.duration=0.4 --set timing.final_window=0.1";
+// Figures are not what these tests are about (and gnuplot's memory is not snarc's).
+const std::string kNoPlot = "PATH=/nonexistent ";
+
+class ScratchCleanup : public ::testing::Environment {
+ public:
+  void TearDown() override {
+    std::error_code ec;
+    fs::remove_all(fs::temp_directory_path() / ("snarc_cli_" + std::to_string(::getpid())), ec);
+  }
+};
+[[maybe_unused]] ::testing::Environment* const kCleanup = ::testing::AddGlobalTestEnvironment(new ScratchCleanup);
+
+// `env snarc args` in cwd; exit code and the child's peak resident set (KiB, wait4).
+int run_measured(const std::string& env, const std::string& args, const fs::path& cwd, long& max_rss_kib) {
+  const std::string cmd = "cd '" + cwd.string() + "' && exec env " + env + " '" + std::string(SNARC_CLI) + "' " + args +
+                          " > /dev/null 2> '" + (cwd / "stderr.txt").string() + "' < /dev/null";
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    ::execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  int st = 0;
+  struct rusage ru {};
+  ::wait4(pid, &st, 0, &ru);
+  max_rss_kib = ru.ru_maxrss;
+  return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+}
+
+std::string gunzip(const fs::path& p) {
+  gzFile g = ::gzopen(p.c_str(), "rb");
+  if (g == nullptr) return "<cannot open " + p.string() + ">";
+  std::string out;
+  char buf[1 << 16];
+  int n = 0;
+  while ((n = ::gzread(g, buf, sizeof buf)) > 0) out.append(buf, static_cast<std::size_t>(n));
+  const bool bad = n < 0;
+  ::gzclose(g);
+  return bad ? "<corrupt " + p.string() + ">" : out;
+}
+
+std::vector<std::string> split(const std::string& s, char sep) {
+  std::vector<std::string> v;
+  std::string cur;
+  std::istringstream in(s);
+  while (std::getline(in, cur, sep)) v.push_back(cur);
+  if (!s.empty() && s.back() == sep && sep == ',') v.emplace_back();
+  return v;
+}
+
+std::vector<std::string> series_files(const fs::path& d) {
+  std::vector<std::string> v;
+  for (const auto& e : fs::directory_iterator(d))
+    if (e.path().filename().string().rfind("series_", 0) == 0) v.push_back(e.path().filename().string());
+  std::sort(v.begin(), v.end());
+  return v;
+}
+
+// Peak memory of one controller's run does not grow with the duration: 20 s and 200 s (x10)
+// differ by less than 6 MB. With the series held in memory (before streaming) the 200 s run
+// kept 200,000 rows x 23 doubles = 37 MB more than the 20 s one.
+TEST(Series, PeakMemoryIsFlatInDuration) {
+  const auto dir = scratch("series_rss");
+  const std::string base = "run " + kPaper + " --controller pd --set timing.plant_step=0.001 --set timing.final_window=1";
+  std::string env = kNoPlot;
+#if defined(__SANITIZE_ADDRESS__)
+  env += "ASAN_OPTIONS=quarantine_size_mb=1:detect_leaks=0 ";  // freed blocks would count as resident
+#endif
+  long short_kib = 0, long_kib = 0;
+  ASSERT_EQ(run_measured(env, base + " --set timing.duration=20 -o short", dir, short_kib), 0) << slurp(dir / "stderr.txt");
+  ASSERT_EQ(run_measured(env, base + " --set timing.duration=200 -o long", dir, long_kib), 0) << slurp(dir / "stderr.txt");
+  ASSERT_GT(fs::file_size(dir / "long" / "series_pd.csv.gz"), 5 * fs::file_size(dir / "short" / "series_pd.csv.gz"));
+  const double grow_mb = static_cast<double>(long_kib - short_kib) / 1024.0;
+  std::cout << "[ figures  ] peak RSS 20 s: " << static_cast<double>(short_kib) / 1024.0
+            << " MB, 200 s: " << static_cast<double>(long_kib) / 1024.0
+            << " MB, growth " << grow_mb << " MB (limit 6)\n";
+  EXPECT_LT(grow_mb, 6.0);
+}
+
+// Rows of a series file: its lines split at commas (gzip files decompressed).
+std::vector<std::vector<std::string>> rows(const fs::path& p) {
+  const std::string text = p.extension() == ".gz" ? gunzip(p) : slurp(p);
+  std::vector<std::vector<std::string>> out;
+  for (const std::string& line : split(text, '\n')) out.push_back(split(line, ','));
+  return out;
+}
+
+// snarc compare of the short paper scenario with `opts` into dir/out, figures skipped.
+void compare(const fs::path& dir, const std::string& opts, const std::string& out) {
+  long kib = 0;
+  ASSERT_EQ(run_measured(kNoPlot, "compare " + kPaper + kShort + " " + opts + " -o " + out, dir, kib), 0)
+      << opts << ": " << slurp(dir / "stderr.txt");
+}
+
+// csv.gz decompresses to the very bytes of csv; --series none / every=K / other precisions
+// change the series only: indices.json is byte-identical.
+TEST(Series, FormatsHoldTheSameRowsAndIndices) {
+  const auto dir = scratch("series_formats");
+  compare(dir, "--series-format csv", "csv");
+  compare(dir, "", "gz");
+  compare(dir, "--series none", "none");
+  compare(dir, "--series every=7 --series-precision exact --series-format csv", "every");
+  compare(dir, "--series-precision 5", "digits");
+  const std::string indices = slurp(dir / "csv" / "indices.json");
+  ASSERT_FALSE(indices.empty());
+  for (const char* d : {"gz", "none", "every", "digits"}) EXPECT_EQ(slurp(dir / d / "indices.json"), indices) << d;
+  // Same files, csv and csv.gz; the gzip bytes are the csv bytes.
+  const std::vector<std::string> csv = series_files(dir / "csv"), gz = series_files(dir / "gz");
+  ASSERT_EQ(csv.size(), 7u);
+  ASSERT_EQ(gz.size(), csv.size());
+  for (std::size_t i = 0; i < csv.size(); ++i) {
+    EXPECT_EQ(gz[i], csv[i] + ".gz");
+    const std::string plain = slurp(dir / "csv" / csv[i]);
+    EXPECT_EQ(gunzip(dir / "gz" / gz[i]), plain) << gz[i];
+    EXPECT_EQ(split(plain, '\n').size(), 401u) << "header + 400 samples";
+  }
+  // none: no series file, not even in the manifest.
+  EXPECT_TRUE(series_files(dir / "none").empty());
+  EXPECT_EQ(slurp(dir / "none" / ".snarc-manifest").find("series_"), std::string::npos);
+  // every=7: samples 0, 7, 14, ... (58 of 400), each the exact value.
+  const auto e = rows(dir / "every" / "series_eq29.csv");
+  ASSERT_EQ(e.size(), 1u + 58u);
+  for (std::size_t r = 1; r < e.size(); ++r) EXPECT_NEAR(std::stod(e[r][0]), 0.007 * static_cast<double>(r - 1), 1e-12);
+  // 5 significant digits.
+  const auto g = rows(dir / "digits" / "series_eq29.csv.gz");
+  ASSERT_EQ(g.size(), 401u);
+  EXPECT_LE(g[200][1].size(), 8u) << g[200][1];  // e.g. -0.12345
+}
+
+// The default precision keeps each column within its stated resolution (docs/outputs.md):
+// each value differs from the exact one by at most half its last decimal; encoder angles are
+// still whole counts and applied commands whole PWM steps.
+TEST(Series, DefaultPrecisionKeepsTheResolution) {
+  const auto dir = scratch("series_precision");
+  compare(dir, "--series-format csv --series-precision exact", "exact");
+  compare(dir, "--series-format csv", "res");
+  constexpr double kTwoPi = 6.283185307179586;
+  const double count = kTwoPi / 200000, pwm = 24.0 / 4095;
+  std::size_t checked = 0;
+  for (const std::string& name : series_files(dir / "exact")) {
+    const auto x = rows(dir / "exact" / name), r = rows(dir / "res" / name);
+    ASSERT_EQ(x.size(), r.size()) << name;
+    ASSERT_EQ(x[0], r[0]) << "same header";
+    const std::vector<std::string>& head = x[0];
+    for (std::size_t k = 1; k < x.size(); ++k) {
+      ASSERT_EQ(x[k].size(), r[k].size()) << name << " row " << k;
+      for (std::size_t c = 0; c < head.size(); ++c) {
+        const std::string& h = head[c];
+        if (x[k][c].empty() || r[k][c].empty()) {
+          EXPECT_EQ(x[k][c].empty(), r[k][c].empty()) << name << " " << h << " row " << k;
+          continue;
+        }
+        const double a = std::stod(x[k][c]), b = std::stod(r[k][c]);
+        double tol = 5e-10 + 1e-15 * std::fabs(a);  // angles (rad) and positions (m): 9 decimals
+        if (h == "t[s]") tol = 1e-12;
+        else if (h.rfind("q_meas", 0) == 0) tol = 5e-7;
+        else if (h.rfind("q_hat_dot", 0) == 0) tol = 5e-7;
+        else if (h.rfind("u_", 0) == 0) tol = 5e-5;
+        else if (h.rfind("w_norm", 0) == 0 || h == "alpha[1]") tol = 5e-7 * std::fabs(a) + 1e-300;
+        EXPECT_LE(std::fabs(a - b), tol) << name << " " << h << " row " << k << ": " << x[k][c] << " vs " << r[k][c];
+        if (h.rfind("q_meas", 0) == 0) {
+          EXPECT_EQ(std::llround(a / count), std::llround(b / count));
+        }
+        if (h.rfind("u_applied", 0) == 0) {
+          EXPECT_EQ(std::llround(a / pwm), std::llround(b / pwm));
+        }
+        ++checked;
+      }
+    }
+  }
+  EXPECT_GT(checked, 7u * 400u * 20u);
+  // And the default files are smaller.
+  EXPECT_LT(fs::file_size(dir / "res" / "series_eq29.csv"), fs::file_size(dir / "exact" / "series_eq29.csv"));
+}
+
+// Bad option values: exit 2, the option and the allowed values named, no folder made.
+TEST(Series, BadOptionValuesExit2) {
+  const auto dir = scratch("series_bad");
+  for (const std::string opt : {"--series every=0", "--series every=x", "--series some", "--series every=-3",
+                                 "--series-format zip", "--series-format CSV", "--series-precision 0",
+                                 "--series-precision 18", "--series-precision high"}) {
+    long kib = 0;
+    const int code = run_measured(kNoPlot, "run " + kPaper + kShort + " --controller pd " + opt + " -o out", dir, kib);
+    const std::string err = slurp(dir / "stderr.txt");
+    EXPECT_EQ(code, 2) << opt << ": " << err;
+    const std::string name = opt.substr(0, opt.find(' '));
+    EXPECT_NE(err.find(name + ": found"), std::string::npos) << opt << ": " << err;
+    EXPECT_NE(err.find("allowed"), std::string::npos) << opt << ": " << err;
+    EXPECT_FALSE(fs::exists(dir / "out")) << opt;
+  }
+}
+
+}  // namespace
