@@ -121,7 +121,7 @@ print(f'{math.floor(w / 10**e + 1e-9) * 10**e:.{max(0, -e)}f}')" "$1"; }
 snarc_run() {  # dir controller args...
   local dir="$1" ctl="$2"; shift 2
   local rc=0
-  env PATH="$tmp/nogp" "$SNARC" run "$SCEN" --controller "$ctl" -o "$dir" "$@" >"$dir.stdout" 2>"$dir.stderr" || rc=$?
+  env PATH="$tmp/nogp" "$SNARC" run "$SCEN" --controller "$ctl" -o "$dir" --series-format csv --series-precision exact "$@" >"$dir.stdout" 2>"$dir.stderr" || rc=$?
   if [[ $rc -ne 0 && $rc -ne 3 ]]; then
     echo "network-study: snarc failed (exit $rc) for: $*" >&2
     cat "$dir.stderr" >&2

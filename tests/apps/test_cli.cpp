@@ -56,13 +56,13 @@ TEST(Cli, RunWritesOutputs) {
   const auto r = run_cli("run " + kPaper + kShort + " --controller eq29 -o out", dir);
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.out.find("eq29"), std::string::npos);
-  for (const char* f : {"indices.json", "table.md", "scenario.yaml", "series_eq29.csv"})
+  for (const char* f : {"indices.json", "table.md", "scenario.yaml", "series_eq29.csv.gz"})
     EXPECT_TRUE(fs::exists(dir / "out" / f)) << f;
-  EXPECT_FALSE(fs::exists(dir / "out" / "series_pd.csv"));
+  EXPECT_FALSE(fs::exists(dir / "out" / "series_pd.csv.gz"));
   // Again, with all controllers: the earlier output is replaced.
   const auto r2 = run_cli("compare " + kPaper + kShort + " -o out", dir);
   ASSERT_EQ(r2.code, 0) << r2.err;
-  EXPECT_TRUE(fs::exists(dir / "out" / "series_pd.csv"));
+  EXPECT_TRUE(fs::exists(dir / "out" / "series_pd.csv.gz"));
   std::size_t entries = 0;
   for (const auto& e : fs::directory_iterator(dir)) entries += e.path().filename() == "out" ? 0 : 1;
   EXPECT_EQ(entries, 0u) << "temporary folders left beside out";
@@ -78,7 +78,7 @@ TEST(Cli, DivergedRunKeepsResults) {
   EXPECT_EQ(r.code, 3) << r.err;
   EXPECT_NE(r.err.find("error: controller pd"), std::string::npos) << r.err;
   EXPECT_TRUE(fs::exists(dir / "out" / "indices.json"));
-  EXPECT_TRUE(fs::exists(dir / "out" / "series_pd.csv"));
+  EXPECT_TRUE(fs::exists(dir / "out" / "series_pd.csv.gz"));
 }
 
 // A folder that is not an earlier output is never replaced: the output goes beside the

@@ -22,9 +22,11 @@ TEST(Determinism, TwoRunsWriteIdenticalBytes) {
   int compared = 0;
   for (const auto& f : fs::directory_iterator(d / "a")) {
     const std::string name = f.path().filename().string();
-    if (f.path().extension() != ".json" && f.path().extension() != ".csv" && f.path().extension() != ".md") continue;
+    if (f.path().extension() != ".json" && f.path().extension() != ".csv" && f.path().extension() != ".gz" &&
+        f.path().extension() != ".md")
+      continue;
     EXPECT_EQ(snarc::test::slurp(f.path()), snarc::test::slurp(d / "b" / name)) << name;
     ++compared;
   }
-  EXPECT_GE(compared, 8);  // indices.json, table.md and one CSV per controller
+  EXPECT_GE(compared, 8);  // indices.json, table.md and one series (csv.gz) per controller
 }

@@ -95,8 +95,8 @@ TEST(Reliability, UserFilesInsideAnOutputSurvive) {
   const auto r = run_env("PATH=/nonexistent", "run " + kPaper + kShort + " --controller eq29 -o out", dir);
   ASSERT_EQ(r.code, 0) << r.err;
   for (const auto& [k, v] : kUser) EXPECT_EQ(slurp(dir / "out" / k), v) << k;
-  EXPECT_TRUE(fs::exists(dir / "out" / "series_eq29.csv"));
-  EXPECT_FALSE(fs::exists(dir / "out" / "series_pd.csv")) << "the earlier output's own file goes";
+  EXPECT_TRUE(fs::exists(dir / "out" / "series_eq29.csv.gz"));
+  EXPECT_FALSE(fs::exists(dir / "out" / "series_pd.csv.gz")) << "the earlier output's own file goes";
   EXPECT_FALSE(fs::exists(dir / "out" / ".snarc-staging"));
   // A montecarlo output over it: the run files go, the user files stay.
   const auto m = run_env("PATH=/nonexistent", "montecarlo " + kPaper + kShort + " --runs 2 -o out", dir);
@@ -259,7 +259,7 @@ TEST(Reliability, StandardOutputIsChecked) {
   const int st = std::system(("bash -c \"" + cmd + "\"").c_str());
   EXPECT_TRUE(WIFEXITED(st));
   EXPECT_EQ(WEXITSTATUS(st), 1);
-  EXPECT_TRUE(fs::exists(dir / "piped" / "series_pd.csv"));
+  EXPECT_TRUE(fs::exists(dir / "piped" / "series_pd.csv.gz"));
 }
 
 // SIGTERM and SIGINT stop the run at a sample boundary: exit 143 / 130, one line saying
