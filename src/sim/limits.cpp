@@ -5,6 +5,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "snarc/plant/arm2.hpp"
+
 namespace snarc::sim {
 
 namespace {
@@ -19,6 +21,56 @@ double construction_span(const Scenario& s) {
   for (const double w : tr.omega)
     if (w > 0 && (wmin == 0 || w < wmin)) wmin = w;
   return wmin > 0 ? kTwoPi / wmin : 1.0;
+}
+
+// Smallest eigenvalue of the analytic arm's link inertia M(q) over q2 (kg m^2), sampled
+// every 1/64 turn and at q2 = 0 and pi, where the coupling term b cos q2 is extreme.
+double min_link_inertia(const plant::Arm2Params& a) {
+  const plant::Arm2 arm(a, plant::ArmKind::Scara2);  // M does not depend on gravity
+  double lo = INFINITY;
+  for (int k = 0; k <= 64; ++k) {
+    const plant::Mat<2> m = arm.M({0.0, kTwoPi * k / 64.0});
+    const double tr = m[0][0] + m[1][1], det = m[0][0] * m[1][1] - m[0][1] * m[1][0];
+    lo = std::fmin(lo, 0.5 * tr - std::sqrt(std::fmax(0.0, 0.25 * tr * tr - det)));
+  }
+  return lo;
+}
+
+// The fastest mechanical mode of an analytic arm's joints (1/s), as an upper bound: the
+// largest velocity slope of the torques at the link (viscous damping, the smooth friction's
+// g(0) / v_eps, and with motors the back-EMF Kt Kb n^2 / R and rotor friction bm n^2) over
+// the smallest inertia (link M(q) plus the smallest reflected rotor inertia n^2 Jm, Weyl);
+// a stuck Stiction joint relaxes at 1 / stick_relax_time. `part` names the largest term.
+double fastest_mechanical_mode(const Scenario& s, std::size_t& joint, std::string& part, double& slope, double& inertia) {
+  const PlantSpec& ps = s.plant;
+  double rotor = INFINITY;
+  for (const auto& j : ps.joints) rotor = std::fmin(rotor, ps.motors_enabled ? j.motor.n * j.motor.n * j.motor.Jm : 0.0);
+  inertia = min_link_inertia(ps.arm) + (std::isfinite(rotor) ? rotor : 0.0);
+  double worst = 0;
+  for (std::size_t i = 0; i < ps.joints.size(); ++i) {
+    const JointSpec& j = ps.joints[i];
+    const plant::FrictionParams& f = j.friction;
+    const double damping = std::isnan(j.damping) ? 0.0 : j.damping;
+    const double fric = f.model == plant::FrictionModel::Smooth && f.v_eps > 0
+                            ? (f.v_stribeck > 0 ? std::fmax(f.Fc, f.Fs) : f.Fc) / f.v_eps
+                            : 0.0;
+    const auto& m = j.motor;
+    const double motor = ps.motors_enabled && m.Lm == 0 && m.R > 0 ? m.Kt * m.Kb * m.n * m.n / m.R + m.bm * m.n * m.n : 0.0;
+    const double total = damping + fric + motor;
+    double rate = total / inertia;
+    std::string name = fric >= damping && fric >= motor ? "friction.v_eps" : (motor >= damping ? "motor" : "damping");
+    if (f.model == plant::FrictionModel::Stiction && f.stick_relax_time > 0 && 1.0 / f.stick_relax_time > rate) {
+      rate = 1.0 / f.stick_relax_time;
+      name = "friction.stick_relax_time";
+    }
+    if (rate > worst) {
+      worst = rate;
+      joint = i;
+      part = name;
+      slope = total;
+    }
+  }
+  return worst;
 }
 
 }  // namespace
@@ -72,6 +124,22 @@ std::string check_limits(const Scenario& s) {
           << " s); use a plant_step that small (it must divide sample_period), or Lm: 0 for the quasi-static current";
         return o.str();
       }
+    }
+  }
+  // Stiffness: the analytic arm's fastest mechanical mode (friction, damping, back-EMF).
+  if (s.plant.kind != PlantKind::Mujoco && s.plant.joints.size() == 2) {
+    std::size_t j = 0;
+    std::string part;
+    double slope = 0, inertia = 0;
+    const double lambda = fastest_mechanical_mode(s, j, part, slope, inertia);
+    if (lambda * s.plant.h_int > kRk4StableLambdaH) {
+      o << "plant.joints[" << j << "]." << part << ": the joint's fastest mechanical mode is about " << lambda
+        << " 1/s (";
+      if (part == "friction.stick_relax_time") o << "1 / stick_relax_time";
+      else o << "velocity slope " << slope << " N m s/rad of damping, smooth friction g(0) / v_eps and motor back-EMF over the smallest inertia " << inertia << " kg m^2";
+      o << "), too fast for timing.plant_step " << s.plant.h_int << " s (RK4 needs plant_step <= " << kRk4StableLambdaH / lambda
+        << " s); use a plant_step that small (it must divide sample_period), or a wider friction.v_eps";
+      return o.str();
     }
   }
   return "";

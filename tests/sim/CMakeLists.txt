@@ -11,3 +11,4 @@ target_include_directories(test_sim_dispatch PRIVATE ${PROJECT_SOURCE_DIR}/src/s
 if(TARGET snarc::mujoco)
   target_compile_definitions(test_sim_dispatch PRIVATE SNARC_HAS_MUJOCO=1)
 endif()
+snarc_add_test(test_sim_limits SOURCES test_limits.cpp LIBS snarc::sim)  # plant-stiffness check (limits.cpp)
