@@ -10,11 +10,15 @@
 #include <array>
 #include <cerrno>
 #include <charconv>
+#include <condition_variable>
+#include <deque>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <limits>
+#include <mutex>
 #include <stdexcept>
+#include <thread>
 
 #include "output_dir.hpp"
 #include "snarc/report/report.hpp"
@@ -118,7 +122,8 @@ void put(std::string& out, double v, const ColumnFormat& f) {
   out.append(b, e);
 }
 
-// A file written through a temporary, checked at every step; gzip or plain.
+// A file written through a temporary, checked at every step; gzip or plain. The pieces are
+// compressed and written by a thread of its own, so that the simulation goes on meanwhile.
 class SeriesFile {
  public:
   SeriesFile(std::string path, bool gz) : path_(std::move(path)), tmp_(path_ + ".tmp." + std::to_string(::getpid())) {
@@ -131,6 +136,7 @@ class SeriesFile {
     }
   }
   ~SeriesFile() {
+    stop_worker();
     if (gz_ != nullptr) ::gzclose(gz_);
     else if (fd_ >= 0) ::close(fd_);
     if (!placed_) ::unlink(tmp_.c_str());
@@ -138,8 +144,61 @@ class SeriesFile {
   SeriesFile(const SeriesFile&) = delete;
   SeriesFile& operator=(const SeriesFile&) = delete;
 
-  void write(const std::string& text) {
-    if (text.empty()) return;
+  // Hands one piece to the writing thread (at most two wait, so memory stays bounded); a
+  // failure of an earlier piece is thrown here.
+  void write(std::string&& piece) {
+    if (piece.empty()) return;
+    std::unique_lock<std::mutex> lock(mu_);
+    if (!worker_.joinable()) worker_ = std::thread([this] { work(); });
+    room_.wait(lock, [this] { return queue_.size() < 2 || !failure_.empty(); });
+    if (!failure_.empty()) throw std::runtime_error(failure_);
+    queue_.push_back(std::move(piece));
+    ready_.notify_one();
+  }
+
+  // Finish, flush to disk, close, rename onto the final name.
+  void place() {
+    stop_worker();
+    if (!failure_.empty()) throw std::runtime_error(failure_);
+    finish();
+  }
+
+ private:
+  // The writing thread: compresses and writes the pieces in order; stops at the first failure.
+  void work() {
+    std::unique_lock<std::mutex> lock(mu_);
+    for (;;) {
+      ready_.wait(lock, [this] { return !queue_.empty() || closing_; });
+      if (queue_.empty()) return;
+      std::string piece = std::move(queue_.front());
+      queue_.pop_front();
+      lock.unlock();
+      std::string failed;
+      try {
+        write_now(piece);
+      } catch (const std::exception& e) {
+        failed = e.what();
+      }
+      lock.lock();
+      if (!failed.empty()) {
+        failure_ = failed;
+        queue_.clear();
+        closing_ = true;
+      }
+      room_.notify_one();
+    }
+  }
+
+  void stop_worker() {
+    {
+      const std::lock_guard<std::mutex> lock(mu_);
+      closing_ = true;
+    }
+    ready_.notify_one();
+    if (worker_.joinable()) worker_.join();
+  }
+
+  void write_now(const std::string& text) {
     if (gz_ != nullptr) {
       errno = 0;
       if (::gzwrite(gz_, text.data(), static_cast<unsigned>(text.size())) != static_cast<int>(text.size())) gz_fail("cannot write");
@@ -154,8 +213,7 @@ class SeriesFile {
     }
   }
 
-  // Finish, flush to disk, close, rename onto the final name.
-  void place() {
+  void finish() {
     if (gz_ != nullptr) {
       errno = 0;
       if (::gzflush(gz_, Z_FINISH) != Z_OK) gz_fail("cannot finish");
@@ -176,7 +234,6 @@ class SeriesFile {
     placed_ = true;
   }
 
- private:
   [[noreturn]] void fail(const char* what, int err) const {
     throw std::runtime_error(std::string("series: ") + what + " " + path_ + ": " + std::strerror(err));
   }
@@ -191,6 +248,13 @@ class SeriesFile {
   int fd_ = -1;
   gzFile gz_ = nullptr;
   bool placed_ = false;
+  // The writing thread and its queue (guarded by mu_).
+  std::thread worker_;
+  std::mutex mu_;
+  std::condition_variable ready_, room_;
+  std::deque<std::string> queue_;
+  bool closing_ = false;
+  std::string failure_;
 };
 
 // The kept copy: buckets of samples, each keeping its first sample and the samples where
@@ -438,8 +502,9 @@ void SeriesOutput::row(const sim::SampleRow& r) {
       }
   b.push_back('\n');
   if (b.size() >= kPiece) {
-    m.file->write(b);
-    b.clear();
+    m.file->write(std::move(b));
+    b = std::string();
+    b.reserve(kPiece + 4096);
   }
 }
 
@@ -447,9 +512,8 @@ void SeriesOutput::end(sim::RunResult& result) {
   Impl& m = *impl_;
   result.series = m.keeper.finish();
   if (!m.file) return;
-  m.file->write(m.buf);
-  m.buf.clear();
-  m.buf.shrink_to_fit();
+  m.file->write(std::move(m.buf));
+  m.buf = std::string();
   m.file->place();
   m.file.reset();
   files_.push_back(m.path);

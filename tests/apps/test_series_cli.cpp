@@ -30,14 +30,14 @@ const std::string kShort = " --set timing.duration=0.4 --set timing.final_window
 // Figures are not what these tests are about (and gnuplot's memory is not snarc's).
 const std::string kNoPlot = "PATH=/nonexistent ";
 
-class ScratchCleanup : public ::testing::Environment {
- public:
-  void TearDown() override {
+// This process's scratch folders go when the suite ends.
+class Series : public ::testing::Test {
+ protected:
+  static void TearDownTestSuite() {
     std::error_code ec;
     fs::remove_all(fs::temp_directory_path() / ("snarc_cli_" + std::to_string(::getpid())), ec);
   }
 };
-[[maybe_unused]] ::testing::Environment* const kCleanup = ::testing::AddGlobalTestEnvironment(new ScratchCleanup);
 
 // `env snarc args` in cwd; exit code and the child's peak resident set (KiB, wait4).
 int run_measured(const std::string& env, const std::string& args, const fs::path& cwd, long& max_rss_kib) {
@@ -87,7 +87,7 @@ std::vector<std::string> series_files(const fs::path& d) {
 // Peak memory of one controller's run does not grow with the duration: 20 s and 200 s (x10)
 // differ by less than 6 MB. With the series held in memory (before streaming) the 200 s run
 // kept 200,000 rows x 23 doubles = 37 MB more than the 20 s one.
-TEST(Series, PeakMemoryIsFlatInDuration) {
+TEST_F(Series, PeakMemoryIsFlatInDuration) {
   const auto dir = scratch("series_rss");
   const std::string base = "run " + kPaper + " --controller pd --set timing.plant_step=0.001 --set timing.final_window=1";
   std::string env = kNoPlot;
@@ -122,7 +122,7 @@ void compare(const fs::path& dir, const std::string& opts, const std::string& ou
 
 // csv.gz decompresses to the very bytes of csv; --series none / every=K / other precisions
 // change the series only: indices.json is byte-identical.
-TEST(Series, FormatsHoldTheSameRowsAndIndices) {
+TEST_F(Series, FormatsHoldTheSameRowsAndIndices) {
   const auto dir = scratch("series_formats");
   compare(dir, "--series-format csv", "csv");
   compare(dir, "", "gz");
@@ -158,7 +158,7 @@ TEST(Series, FormatsHoldTheSameRowsAndIndices) {
 // The default precision keeps each column within its stated resolution (docs/outputs.md):
 // each value differs from the exact one by at most half its last decimal; encoder angles are
 // still whole counts and applied commands whole PWM steps.
-TEST(Series, DefaultPrecisionKeepsTheResolution) {
+TEST_F(Series, DefaultPrecisionKeepsTheResolution) {
   const auto dir = scratch("series_precision");
   compare(dir, "--series-format csv --series-precision exact", "exact");
   compare(dir, "--series-format csv", "res");
@@ -202,7 +202,7 @@ TEST(Series, DefaultPrecisionKeepsTheResolution) {
 }
 
 // Bad option values: exit 2, the option and the allowed values named, no folder made.
-TEST(Series, BadOptionValuesExit2) {
+TEST_F(Series, BadOptionValuesExit2) {
   const auto dir = scratch("series_bad");
   for (const std::string opt : {"--series every=0", "--series every=x", "--series some", "--series every=-3",
                                  "--series-format zip", "--series-format CSV", "--series-precision 0",
