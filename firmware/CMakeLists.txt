@@ -92,6 +92,17 @@ snarc_fw_image(snarc_fw_loop_hang LDSCRIPT platform/mps2_an385.ld
   DEFINES SNARC_FW_QEMU=1 SNARC_FW_ELL=${SNARC_FW_LOOP_ELL} SNARC_FW_FAST=1 SNARC_FW_PLANT_STEP=${SNARC_FW_PLANT_STEP}
           SNARC_FW_HANG_FROM=100)
 
+# Processor-in-the-loop over the serial line (main_pil.cpp): the fast controller on the MCU, the
+# plant on the host (`snarc pil`). QEMU: CMSDK UART0 = the first -serial chardev; the Due: the
+# programming port's UART.
+set(FW_PIL src/main_pil.cpp src/instr_count.cpp src/reference.cpp)
+snarc_fw_image(snarc_fw_pil LDSCRIPT platform/mps2_an385.ld
+  SOURCES ${FW_QEMU} ${FW_PIL} src/pil_uart_qemu.cpp
+  DEFINES SNARC_FW_QEMU=1 SNARC_FW_ELL=32 SNARC_FW_FAST=1)
+snarc_fw_image(snarc_fw_due_pil LDSCRIPT platform/sam3x8e.ld
+  SOURCES ${FW_DUE} ${FW_PIL} src/pil_uart_due.cpp src/board_due.cpp
+  DEFINES SNARC_FW_QEMU=0 SNARC_FW_ELL=32 SNARC_FW_FAST=1)
+
 # Arduino Due images, one per network size: compile-only here, and the footprint per ell.
 foreach(ell ${SNARC_FW_ELL_LIST})
   snarc_fw_image(snarc_fw_due_l${ell} LDSCRIPT platform/sam3x8e.ld

@@ -7,3 +7,5 @@ foreach(area IN LISTS SNARC_SRC_AREAS)
     add_subdirectory(${area})
   endif()
 endforeach()
+# Processor-in-the-loop host side (snarc pil).
+add_subdirectory(pil)

@@ -23,12 +23,14 @@ add_executable(snarc
   preflight.cpp
   cmd_recover.cpp
   bundled.cpp
+  cmd_pil.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/builtin_scenarios.cpp)
 target_include_directories(snarc PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # Bundled scenario files (builtin:<name>): the source tree's, for runs from the build tree.
 target_compile_definitions(snarc PRIVATE SNARC_SOURCE_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
 target_link_libraries(snarc PRIVATE snarc::io snarc::sim snarc::report snarc::studies CLI11::CLI11)
 target_link_libraries(snarc PRIVATE snarc::tune)  # snarc tune
+target_link_libraries(snarc PRIVATE snarc::pil)  # snarc pil
 set_target_properties(snarc PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 if(TARGET snarc::model)
   target_link_libraries(snarc PRIVATE snarc::model)

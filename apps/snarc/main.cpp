@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "cmd_pil.hpp"
 #include "cmd_tune.hpp"
 #include "commands.hpp"
 #include "guard.hpp"
@@ -110,6 +111,7 @@ int dispatch(int argc, char** argv) {
   insp->add_flag("--json", o.json, "Print JSON instead of text");
 
   const auto tune = snarc::app::add_tune(app);
+  const auto pil = snarc::app::add_pil(app);
 
   // Command-line errors: help/version exit 0, everything else exits 2.
   try {
@@ -143,6 +145,7 @@ int dispatch(int argc, char** argv) {
   if (cmp->parsed()) return snarc::app::cmd_compare(o);
   if (mc->parsed()) return snarc::app::cmd_montecarlo(o);
   if (tune.parsed()) return tune.run();
+  if (pil.parsed()) return pil.run();
   if (insp->parsed()) return snarc::app::cmd_inspect(o);
   if (sw->parsed()) return snarc::app::cmd_sweep(o);
   return snarc::app::cmd_show(o);

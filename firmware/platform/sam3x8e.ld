@@ -1,7 +1,7 @@
 /* Atmel SAM3X8E (Arduino Due): 512 KiB flash at 0x80000; SRAM0+SRAM1 contiguous through the
    0x20070000 mirror, 96 KiB.
    The sections are cortex_m_sections.ld's with one difference: the sample loop (main_loop.cpp:
-   the controller step, reference and handler) and the soft-float and libm routines it calls run
+   the controller step, reference and handler; main_pil.cpp: the PIL session) and the soft-float and libm routines it calls run
    from SRAM (.ramfunc, copied by Reset_Handler): zero wait states instead of the flash's 4
    (docs/embedded.md, cycle estimate). Keep the two files' other sections in step. */
 MEMORY
@@ -17,7 +17,7 @@ SECTIONS
 {
   .isr_vector : { . = ALIGN(256); _svectors = .; KEEP(*(.isr_vector)) } > FLASH
   .text : {
-    EXCLUDE_FILE(*main_loop.cpp.obj *libgcc.a:* *libm.a:*) *(.text .text.*)
+    EXCLUDE_FILE(*main_loop.cpp.obj *main_pil.cpp.obj *libgcc.a:* *libm.a:*) *(.text .text.*)
     *(.rodata .rodata.*) KEEP(*(.init)) KEEP(*(.fini)) . = ALIGN(4);
   } > FLASH
   .ARM.extab : { *(.ARM.extab* .gnu.linkonce.armextab.*) } > FLASH
@@ -32,6 +32,7 @@ SECTIONS
     . = ALIGN(4); _sramfunc = .;
     *(.ramfunc .ramfunc.*)
     *main_loop.cpp.obj(.text .text.*)
+    *main_pil.cpp.obj(.text .text.*)
     *libgcc.a:*(.text .text.*)
     *libm.a:*(.text .text.*)
     . = ALIGN(4); _eramfunc = .;

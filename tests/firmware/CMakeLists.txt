@@ -54,7 +54,7 @@ if(NOT fw_skip AND NOT fw_image_dir)
     BUILD_ALWAYS ON
     BUILD_BYPRODUCTS ${fw_image_dir}/snarc_fw_bench.elf ${fw_image_dir}/snarc_fw_loop.elf
                      ${fw_image_dir}/snarc_fw_loop_fast.elf ${fw_image_dir}/snarc_fw_loop_overrun.elf
-                     ${fw_image_dir}/snarc_fw_loop_hang.elf)
+                     ${fw_image_dir}/snarc_fw_loop_hang.elf ${fw_image_dir}/snarc_fw_pil.elf)
 endif()
 
 # The host side: the firmware's control loop compiled for the host against the same
@@ -120,3 +120,13 @@ target_include_directories(firmware_due_config_test PRIVATE ${fw_src}/platform)
 # The PIL wire protocol shared by firmware and host (include/snarc/pil/protocol.hpp).
 snarc_add_test(firmware_pil_protocol_test SOURCES pil_protocol_test.cpp)
 target_include_directories(firmware_pil_protocol_test PRIVATE ${PROJECT_SOURCE_DIR}/include)
+
+# Processor in the loop over QEMU's serial chardev (a Unix socket): `snarc pil` against
+# snarc_fw_pil.elf, with injected frame faults, a board that stops and one that stays silent.
+if(SNARC_SYSTEM_PYTHON3 AND NOT fw_skip AND TARGET snarc)
+  add_test(NAME firmware_pil_serial
+           COMMAND ${SNARC_SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/pil_serial_test.py
+                   --qemu ${SNARC_QEMU_ARM} --snarc $<TARGET_FILE:snarc>
+                   --image ${fw_image_dir}/snarc_fw_pil.elf --scenario ${fw_scenario_yaml})
+  set_tests_properties(firmware_pil_serial PROPERTIES TIMEOUT 300)
+endif()

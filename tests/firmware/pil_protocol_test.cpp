@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdint>
+#include <limits>
 #include <random>
 #include <vector>
 
@@ -16,13 +17,14 @@ constexpr bool measurement_round_trip() {
   pil::Measurement m;
   m.seq = 0x01020304u;
   m.time_us = 0;
-  m.counts[0] = -1;
-  m.counts[1] = 123456;
+  m.q[0] = -1.5f;
+  m.q[1] = 0.25f;
+  m.qdd_d[1] = -3.0e-7f;
   std::uint8_t buf[pil::kMaxEncoded] = {};
   const std::size_t n = pil::encode(m, buf);
   pil::Measurement back;
   return buf[n - 1] == 0 && pil::decode(buf, n - 1, back) == pil::RxError::Ok && back.seq == m.seq &&
-         back.counts[0] == -1 && back.counts[1] == 123456;
+         back.q[0] == -1.5f && back.q[1] == 0.25f && back.qdd_d[1] == -3.0e-7f;
 }
 static_assert(measurement_round_trip(), "the codec works at compile time (as on the MCU)");
 
@@ -48,8 +50,8 @@ std::vector<std::uint8_t> frame_of(std::uint32_t seq) {
   pil::Measurement m;
   m.seq = seq;
   m.time_us = seq * 1000u;
-  m.counts[0] = static_cast<std::int32_t>(seq) * 7 - 300;
-  m.counts[1] = -static_cast<std::int32_t>(seq);
+  m.q[0] = static_cast<float>(seq) * 7.0f - 300.0f;
+  m.q[1] = -static_cast<float>(seq);
   std::uint8_t buf[pil::kMaxEncoded] = {};
   const std::size_t n = pil::encode(m, buf);
   return {buf, buf + n};
@@ -86,6 +88,8 @@ TEST(PilProtocol, CommandRoundTrip) {
   c.seq = 77;
   c.duty[0] = -4095;
   c.duty[1] = 12;
+  c.u[0] = -23.5f;
+  c.u[1] = 1e-3f;
   c.status = pil::kStatusStopped;
   c.step_cycles = 12345;
   c.errors = 2;
@@ -99,9 +103,33 @@ TEST(PilProtocol, CommandRoundTrip) {
   EXPECT_EQ(d.status, pil::kStatusStopped);
   EXPECT_EQ(d.step_cycles, 12345u);
   EXPECT_EQ(d.errors, 2);
-  // A command is not a measurement.
+  EXPECT_EQ(d.u[0], -23.5f);
+  EXPECT_EQ(d.u[1], 1e-3f);
+  // A command is not a measurement, nor a stop.
   pil::Measurement m;
   EXPECT_EQ(pil::decode(buf, n - 1, m), pil::RxError::Type);
+  pil::Stop st;
+  EXPECT_EQ(pil::decode(buf, n - 1, st), pil::RxError::Type);
+  EXPECT_EQ(pil::frame_type(buf, n - 1), pil::kTypeCommand);
+}
+
+TEST(PilProtocol, StopRoundTripAndDutyRule) {
+  pil::Stop s;
+  s.seq = 4000;
+  std::uint8_t buf[pil::kMaxEncoded];
+  const std::size_t n = pil::encode(s, buf);
+  EXPECT_EQ(pil::frame_type(buf, n - 1), pil::kTypeStop);
+  pil::Stop back;
+  ASSERT_EQ(pil::decode(buf, n - 1, back), pil::RxError::Ok);
+  EXPECT_EQ(back.seq, 4000u);
+  buf[2] = static_cast<std::uint8_t>(buf[2] ^ 4u);
+  EXPECT_EQ(pil::frame_type(buf, n - 1), 0) << "a corrupted frame has no type";
+  // Volts to duty: 24 V = 4095 counts, halves away from zero, clamped, NaN to 0.
+  EXPECT_EQ(pil::duty_of(12.0f, 24.0, 4095), 2048);  // 2047.5 rounds up
+  EXPECT_EQ(pil::duty_of(-12.0f, 24.0, 4095), -2048);
+  EXPECT_EQ(pil::duty_of(30.0f, 24.0, 4095), 4095);
+  EXPECT_EQ(pil::duty_of(-30.0f, 24.0, 4095), -4095);
+  EXPECT_EQ(pil::duty_of(std::numeric_limits<float>::quiet_NaN(), 24.0, 4095), 0);
 }
 
 TEST(PilProtocol, EverySingleBitErrorIsDetected) {
@@ -117,7 +145,7 @@ TEST(PilProtocol, EverySingleBitErrorIsDetected) {
 }
 
 TEST(PilProtocol, WrongVersionIsRefused) {
-  std::uint8_t raw[pil::kMeasurementBytes] = {2, pil::kTypeMeasurement};
+  std::uint8_t raw[pil::kMeasurementBytes] = {1, pil::kTypeMeasurement};  // version 1: the old layout
   const std::uint16_t crc = pil::crc16(raw, pil::kMeasurementBytes - 2);
   raw[pil::kMeasurementBytes - 2] = static_cast<std::uint8_t>(crc);
   raw[pil::kMeasurementBytes - 1] = static_cast<std::uint8_t>(crc >> 8);
@@ -184,6 +212,6 @@ TEST(PilProtocol, ProxyFaultsAreEachDetected) {
   EXPECT_LE(r.stats.gap, drops + corrupts + swaps + 1);
   for (const auto& m : r.accepted) {
     EXPECT_EQ(m.time_us, m.seq * 1000u);
-    EXPECT_EQ(m.counts[1], -static_cast<std::int32_t>(m.seq));
+    EXPECT_EQ(m.q[1], -static_cast<float>(m.seq));
   }
 }
