@@ -58,6 +58,11 @@ extern "C" int app_main() {
   CountStats cost;
   while (!session.finished()) {
     std::uint8_t b = 0;
+#if !SNARC_FW_QEMU
+    // The Due's watchdog runs from reset (about 16 s); this image never starts the sample loop
+    // (the plant is on the host, no PWM is driven), so the polling loop feeds it.
+    board::safe_idle();
+#endif
     if (!pil_uart::read(b)) continue;
     if (!reader.push(b, framing)) continue;
     const std::uint32_t ok_before = session.stats().ok;

@@ -91,6 +91,12 @@ std::size_t check_scenario(const sim::Scenario& s, const HostOptions& o) {
   return idx;
 }
 
+// Fault injection: changes the middle byte of a frame, keeping it non-zero (a zero would split
+// the frame in two instead of corrupting it).
+void corrupt_byte(std::uint8_t* f, std::size_t n) {
+  if (n > 0) f[n / 2] = static_cast<std::uint8_t>(f[n / 2] == 1 ? 3 : f[n / 2] ^ 1u);
+}
+
 // One answer for sample `seq`, or why there is none.
 enum class Answer { Got, Timeout, Bad, Refused };
 
@@ -113,10 +119,8 @@ class Exchange {
       std::uint8_t f[kMaxEncoded];
       const std::size_t n = reader_.size();
       for (std::size_t i = 0; i < n; ++i) f[i] = reader_.frame()[i];
-      if (corrupt && n > 0) {
-        f[n / 2] = static_cast<std::uint8_t>(f[n / 2] == 1 ? 3 : f[n / 2] ^ 1u);  // stays non-zero
-        corrupt = false;
-      }
+      if (corrupt) corrupt_byte(f, n);
+      corrupt = false;
       const RxError e = decode(f, n, c);
       if (e == RxError::Crc) ++rep_.rx_crc;
       if (e == RxError::Framing) ++rep_.rx_framing;
@@ -155,7 +159,7 @@ class Exchange {
       } else if (first && o_.corrupt_tx.count(seq) != 0) {
         std::uint8_t g[kMaxEncoded];
         for (std::size_t i = 0; i < n; ++i) g[i] = buf[i];
-        g[n / 2] = static_cast<std::uint8_t>(g[n / 2] == 1 ? 3 : g[n / 2] ^ 1u);
+        corrupt_byte(g, n);
         link_.write(g, n);
       } else {
         link_.write(buf, n);

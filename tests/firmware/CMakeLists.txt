@@ -130,3 +130,7 @@ if(SNARC_SYSTEM_PYTHON3 AND NOT fw_skip AND TARGET snarc)
                    --image ${fw_image_dir}/snarc_fw_pil.elf --scenario ${fw_scenario_yaml})
   set_tests_properties(firmware_pil_serial PROPERTIES TIMEOUT 300)
 endif()
+
+# The MCU side of the PIL protocol (firmware/src/pil_session.hpp), host only.
+snarc_add_test(firmware_pil_session_test SOURCES pil_session_test.cpp LIBS snarc::core)
+target_include_directories(firmware_pil_session_test PRIVATE ${fw_src}/src ${PROJECT_SOURCE_DIR}/include)
