@@ -17,6 +17,7 @@ add_executable(snarc
   cmd_inspect.cpp
   model_source.cpp
   cmd_sweep.cpp
+  sweep_study.cpp
   study_cli.cpp
   output_dir.cpp
   guard.cpp

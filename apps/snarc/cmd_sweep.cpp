@@ -2,35 +2,45 @@
 // per cell) on the studies engine; prints the table, and with -o writes sweep.csv / .json / .md,
 // the base scenario and heat maps of one index over two swept axes.
 #include <iostream>
+#include <optional>
 #include <string>
 
 #include "commands.hpp"
 #include "output_dir.hpp"
 #include "study_cli.hpp"
+#include "sweep_study.hpp"
 #include "snarc/io/scenario_io.hpp"
 #include "snarc/report/report.hpp"
+#include "snarc/report/paired_report.hpp"
 #include "snarc/report/sweep_report.hpp"
 #include "snarc/sim/simulator.hpp"
 #include "snarc/studies/mpi.hpp"
+#include "snarc/studies/paired.hpp"
 #include "snarc/studies/sweep.hpp"
 
 namespace snarc::app {
 
 namespace {
 // The files a sweep writes (heat maps are heatmap_*.png / .svg, known to OutputDir).
-const std::vector<std::string> kSweepNames{"sweep.csv", "sweep.json", "sweep.md", "scenario.yaml"};
+// With a paired comparison (a study file's `compare`) also compare.csv, compare.md, terms.csv.
+const std::vector<std::string> kSweepNames{"sweep.csv", "sweep.json", "sweep.md", "scenario.yaml",
+                                           "compare.csv", "compare.md", "terms.csv"};
 }  // namespace
 
 int cmd_sweep(const Options& o) {
+  // From --grid/--draws/--seed, or from the study file (--study, --quick).
+  const SweepSetup setup = sweep_setup(o);
   studies::SweepSpec spec;
-  for (const std::string& g : o.grids) spec.axes.push_back(studies::parse_grid(g));
-  spec.draws = static_cast<std::size_t>(o.draws);
-  spec.seed = o.seed;
+  spec.axes = setup.axes;
+  spec.draws = setup.draws;
+  spec.seed = setup.seed;
   spec.force = o.force;
-  const studies::ScenarioMaker make = [&o](const std::vector<std::string>& extra) {
-    Options c = o;
+  const studies::ScenarioMaker make = [&setup](const std::vector<std::string>& extra) {
+    Options c = setup.options;
     c.sets.insert(c.sets.end(), extra.begin(), extra.end());
-    return load(c);
+    sim::Scenario s = load(c);
+    keep_controllers(s, setup.controllers, setup.study_file);
+    return s;
   };
   // Every path and value is applied to the scenario before any run; the heat map named too.
   const sim::Scenario base = studies::validate_sweep(spec, make);
@@ -45,13 +55,25 @@ int cmd_sweep(const Options& o) {
   const std::string yaml = io::dump_scenario(base);
   const studies::StudyPlan plan = studies::sweep_plan(spec, make, base, yaml);
   studies::SweepSink sink(spec, make, base);
+  // The paired comparison wraps the sweep's sink (same records, same order).
+  const bool paired = !setup.reference.empty();
+  const std::string u_unit = base.plant.motors_enabled ? "V" : "N m";
+  studies::PairedSpec pspec;
+  if (paired) {
+    pspec.reference = controller_position(base, setup.reference, setup.study_file);
+    for (const std::string& n : setup.others) pspec.others.push_back(controller_position(base, n, setup.study_file));
+    for (const auto& c : base.controllers) pspec.names.push_back(c.name);
+    pspec.tolerance = setup.tolerance;
+  }
+  std::optional<studies::PairedSink> psink;
+  if (paired) psink.emplace(sink, spec, studies::RecordLayout{base.controllers.size(), base.joints()}, pspec, u_unit);
   studies::StudyOptions opt;
   opt.threads = static_cast<unsigned>(o.threads);
   opt.checkpoint = folders.checkpoint;
   opt.resume = folders.resume;
   opt.stop = install_stop_handler();
   set_progress(opt, "sweep", "runs");
-  const studies::StudyOutcome r = studies::run(plan, opt, sink);
+  const studies::StudyOutcome r = paired ? studies::run(plan, opt, *psink) : studies::run(plan, opt, sink);
   if (!r.root) return kOk;
   print_summary("sweep", "runs", r, static_cast<unsigned>(o.threads));
   if (!r.complete) return report_interrupted("sweep", folders, r);
@@ -59,8 +81,15 @@ int cmd_sweep(const Options& o) {
   const sim::SweepResult& res = sink.result();
   const std::string table = report::sweep_table(base, res);
   std::cout << table << std::flush;
+  const std::string ptable = paired ? report::paired_table(psink->result(), u_unit) : std::string();
+  if (paired) std::cout << "\n" << ptable << std::flush;
   if (!folders.out.empty()) {
     OutputDir out(folders.out, kSweepNames);
+    if (paired) {
+      report::write_file_atomic(out.file("compare.csv"), report::paired_csv(psink->result()));
+      report::write_file_atomic(out.file("compare.md"), ptable);
+      report::write_file_atomic(out.file("terms.csv"), report::paired_terms_csv(psink->result(), u_unit));
+    }
     report::write_file_atomic(out.file("sweep.csv"), report::sweep_csv(base, res));
     report::write_file_atomic(out.file("sweep.json"), report::sweep_json(base, res));
     report::write_file_atomic(out.file("sweep.md"), table);

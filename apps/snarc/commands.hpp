@@ -37,6 +37,10 @@ struct Options {
   long long draws = 0;                ///< sweep --draws per cell
   std::string heatmap;                ///< sweep --heatmap AXIS1,AXIS2,INDEX
   bool force = false;                 ///< sweep --force: more than the maximum of cells
+  std::string study;                  ///< sweep --study FILE (include/snarc/io/study_io.hpp)
+  bool quick = false;                 ///< sweep --quick: the study file's quick version
+  bool draws_given = false;           ///< sweep: --draws was on the command line
+  bool seed_given = false;            ///< sweep: --seed was on the command line
 };
 
 /// Loads the scenario named by o (file, "builtin:<name>" or "" for the built-in one).

@@ -90,8 +90,9 @@ int dispatch(int argc, char** argv) {
   sw->add_option("scenario", o.scenario, "Scenario YAML file (default: builtin:paper_scara)");
   sw->add_option("--grid", o.grids, "path=lo:hi:count, path=lo:hi:count:log or path=[v1,v2,...] (repeatable)")
       ->expected(1)
-      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)
-      ->required();
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  sw->add_option("--study", o.study, "Study file: scenario, overrides, named cells, grids, draws, comparison (docs/saturation-study.md)");
+  sw->add_flag("--quick", o.quick, "With --study: the study file's quick version (its `quick` section)");
   sw->add_option("--draws", o.draws, "Monte Carlo draws per cell (0 = the nominal scenario once)")
       ->capture_default_str()
       ->check(CLI::Range(0LL, 100000000LL));
@@ -136,6 +137,8 @@ int dispatch(int argc, char** argv) {
       std::cerr << "error: -o: the folder name is empty\n";
       return snarc::app::kBadInput;
     }
+  o.draws_given = sw->count("--draws") > 0;
+  o.seed_given = sw->count("--seed") > 0;
   snarc::app::set_max_output_bytes(o.max_output);
   if (!o.out_dir.empty() && !rec->parsed()) snarc::app::set_interrupt_note("nothing was written: " + o.out_dir + " is unchanged");
   if (rec->parsed()) return snarc::app::cmd_recover(o);

@@ -13,7 +13,8 @@ add_library(snarc_io STATIC
   schema_controller.cpp
   load.cpp
   overrides.cpp
-  dump.cpp)
+  dump.cpp
+  study.cpp)
 add_library(snarc::io ALIAS snarc_io)
 target_include_directories(snarc_io PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
 target_compile_features(snarc_io PUBLIC cxx_std_20)

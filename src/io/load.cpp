@@ -150,23 +150,29 @@ std::size_t second_document_line(const std::string& text) {
 
 }  // namespace
 
-sim::Scenario load_scenario_text(const std::string& text, const std::string& name,
-                                 const std::vector<std::string>& overrides, const std::string& base_dir) {
-  Context ctx;
-  ctx.file = name;
-  ctx.base_dir = base_dir;
+YAML::Node detail::parse_yaml_text(const std::string& text, const std::string& name, const std::string& what) {
   YAML::Node root;
   if (too_deep(text)) throw ScenarioError(name, 0, 0, "", "", "", "malformed YAML: nested deeper than 256 levels");
   // Malformed YAML: yaml-cpp's message with its position.
   // One document: a second one (after "---") would be silently ignored otherwise.
   if (const std::size_t line = second_document_line(text); line > 0)
-    throw ScenarioError(name, static_cast<int>(line), 0, "", "", "", "a second YAML document (after '---'): a scenario file holds exactly one");
+    throw ScenarioError(name, static_cast<int>(line), 0, "", "", "",
+                        "a second YAML document (after '---'): a " + what + " file holds exactly one");
   try {
     root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw ScenarioError(name, e.mark.is_null() ? 0 : e.mark.line + 1, e.mark.is_null() ? 0 : e.mark.column + 1, "",
                         "", "", "malformed YAML: " + e.msg);
   }
+  return root;
+}
+
+sim::Scenario load_scenario_text(const std::string& text, const std::string& name,
+                                 const std::vector<std::string>& overrides, const std::string& base_dir) {
+  Context ctx;
+  ctx.file = name;
+  ctx.base_dir = base_dir;
+  YAML::Node root = detail::parse_yaml_text(text, name, "scenario");
   try {
     return read_tree(root, ctx, overrides);
   } catch (const YAML::Exception& e) {
@@ -185,16 +191,17 @@ std::uintmax_t max_input_bytes() {
   return std::uintmax_t{16} << 20;
 }
 
-sim::Scenario load_scenario(const std::string& path, const std::vector<std::string>& overrides) {
+std::string detail::read_input_text(const std::string& path, const std::string& what) {
   namespace fs = std::filesystem;
   std::error_code ec;
-  if (fs::is_directory(path, ec)) throw ScenarioError(path, 0, 0, "", "", "", "is a folder, not a scenario file");
+  if (fs::is_directory(path, ec)) throw ScenarioError(path, 0, 0, "", "", "", "is a folder, not a " + what + " file");
   // Only regular files: a FIFO would block, /dev/zero or /dev/urandom never end.
   if (fs::exists(path, ec) && !fs::is_regular_file(path, ec))
-    throw ScenarioError(path, 0, 0, "", "", "", "is not a regular file (a FIFO, device or socket); scenarios are read from regular files only");
+    throw ScenarioError(path, 0, 0, "", "", "", "is not a regular file (a FIFO, device or socket); " + what +
+                                                    "s are read from regular files only");
   const std::uintmax_t limit = max_input_bytes();
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw ScenarioError(path, 0, 0, "", "", "", "cannot open the scenario file (no such file or not readable)");
+  if (!in) throw ScenarioError(path, 0, 0, "", "", "", "cannot open the " + what + " file (no such file or not readable)");
   // Read at most limit + 1 bytes, so that a file that grows cannot exhaust memory.
   std::string buf(static_cast<std::size_t>(std::min<std::uintmax_t>(limit + 1, 1u << 20)), '\0');
   std::ostringstream text;
@@ -208,8 +215,15 @@ sim::Scenario load_scenario(const std::string& path, const std::vector<std::stri
   if (total > limit)
     throw ScenarioError(path, 0, 0, "", "", "", "is larger than the input limit of " + std::to_string(limit) +
                                                     " bytes; set SNARC_MAX_INPUT_BYTES to raise it");
+  return text.str();
+}
+
+sim::Scenario load_scenario(const std::string& path, const std::vector<std::string>& overrides) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const std::string text = detail::read_input_text(path, "scenario");
   const fs::path dir = fs::absolute(fs::path(path), ec).parent_path();
-  return load_scenario_text(text.str(), path, overrides, dir.string());
+  return load_scenario_text(text, path, overrides, dir.string());
 }
 
 }  // namespace snarc::io

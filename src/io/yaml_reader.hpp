@@ -122,4 +122,11 @@ std::string child_path(const std::string& path, const std::string& key);
 /// Overrides: applies one "key.path=value" and returns the normalized path it set.
 std::string apply_override_path(YAML::Node& root, const std::string& text);
 
+/// A YAML input file's text (regular files only, at most max_input_bytes()); `what` names
+/// the kind in messages ("scenario", "study"). Throws ScenarioError.
+std::string read_input_text(const std::string& path, const std::string& what);
+
+/// Parses one YAML document (nesting depth and a second document refused). Throws ScenarioError.
+YAML::Node parse_yaml_text(const std::string& text, const std::string& name, const std::string& what);
+
 }  // namespace snarc::io::detail

@@ -7,6 +7,7 @@ add_library(snarc_report STATIC
   indices_json.cpp
   montecarlo_report.cpp
   sweep_report.cpp
+  paired_report.cpp
   markdown_table.cpp
   series_csv.cpp
   atomic_write.cpp

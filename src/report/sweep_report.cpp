@@ -36,6 +36,11 @@ std::string cell_text(std::string t) {
 
 std::string type_of(const sim::SweepResult& r, std::size_t c) { return c < r.types.size() ? r.types[c] : ""; }
 
+// Value i of an axis as text: its label for a named-cell axis, else the number.
+std::string value_text(const sim::SweepAxis& a, std::size_t i) {
+  return a.named() ? a.labels[i] : detail::readable(a.values[i]);
+}
+
 std::size_t joints_of(const sim::SweepResult& r) { return r.rows.empty() ? 0 : r.rows.front().stats.joints.size(); }
 
 void write_stat(detail::JsonWriter& w, const sim::Stat& s) {
@@ -98,7 +103,7 @@ std::string sweep_csv(const sim::Scenario& base, const sim::SweepResult& r) {
     }
     for (std::size_t a = 0; a < r.axes.size(); ++a) {
       out += ',';
-      out += detail::csv_number(r.axes[a].values[row.index[a]]);
+      out += r.axes[a].named() ? csv_text(r.axes[a].labels[row.index[a]]) : detail::csv_number(r.axes[a].values[row.index[a]]);
     }
     const sim::ControllerStats& cs = row.stats;
     out += ',';
@@ -144,6 +149,12 @@ std::string sweep_json(const sim::Scenario& base, const sim::SweepResult& r) {
     w.member("spec", a.spec);
     w.key("values");
     w.number_array(a.values);
+    if (a.named()) {
+      w.key("labels");
+      w.begin_array();
+      for (const std::string& l : a.labels) w.value(l);
+      w.end_array();
+    }
     w.end_object();
   }
   w.end_array();
@@ -221,7 +232,7 @@ std::string sweep_table(const sim::Scenario& base, const sim::SweepResult& r) {
     out += "|";
     for (std::size_t a = 0; a < r.axes.size(); ++a) {
       out += ' ';
-      out += detail::readable(r.axes[a].values[row.index[a]]) + " |";
+      out += cell_text(value_text(r.axes[a], row.index[a])) + " |";
     }
     out += ' ';
     out += cell_text(row.stats.name) + " |";
@@ -316,7 +327,7 @@ FigureResult sweep_heatmaps(const std::string& dir, const sim::Scenario& base, c
     const auto tics = [](const sim::SweepAxis& a) {
       std::string t = "(";
       for (std::size_t i = 0; i < a.values.size(); ++i)
-        t += (i ? ", " : "") + detail::gp_quote(detail::readable(a.values[i])) + " " + std::to_string(i);
+        t += (i ? ", " : "") + detail::gp_quote(value_text(a, i)) + " " + std::to_string(i);
       return t + ")";
     };
     std::string name_c = r.rows.empty() ? std::to_string(c) : std::string();

@@ -1,6 +1,6 @@
 # The studies engine (snarc::studies): runner over work items (threads, and MPI ranks when
 # built with SNARC_WITH_MPI), streaming aggregates, checkpoints; Monte Carlo and sweep plans.
-add_library(snarc_studies STATIC runner.cpp checkpoint.cpp mpi.cpp aggregate.cpp records.cpp montecarlo.cpp sweep.cpp)
+add_library(snarc_studies STATIC runner.cpp checkpoint.cpp mpi.cpp aggregate.cpp records.cpp montecarlo.cpp sweep.cpp paired.cpp)
 add_library(snarc::studies ALIAS snarc_studies)
 target_include_directories(snarc_studies PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
 target_link_libraries(snarc_studies PUBLIC snarc::sim)

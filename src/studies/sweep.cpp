@@ -123,7 +123,12 @@ std::vector<std::size_t> cell_index(const std::vector<sim::SweepAxis>& axes, std
 std::vector<std::string> cell_sets(const std::vector<sim::SweepAxis>& axes, std::size_t c) {
   const auto idx = cell_index(axes, c);
   std::vector<std::string> sets;
-  for (std::size_t a = 0; a < axes.size(); ++a) sets.push_back(axes[a].path + "=" + exact_text(axes[a].values[idx[a]]));
+  for (std::size_t a = 0; a < axes.size(); ++a) {
+    if (axes[a].named())
+      sets.insert(sets.end(), axes[a].sets[idx[a]].begin(), axes[a].sets[idx[a]].end());
+    else
+      sets.push_back(axes[a].path + "=" + exact_text(axes[a].values[idx[a]]));
+  }
   return sets;
 }
 
@@ -135,7 +140,19 @@ sim::Scenario validate_sweep(const SweepSpec& spec, const ScenarioMaker& make) {
         throw std::invalid_argument("--grid " + spec.axes[i].path + ": the same path is swept twice");
   // Each value alone on the base scenario: an unknown path or a value out of range is refused
   // here, before any run.
-  for (const auto& a : spec.axes)
+  for (const auto& a : spec.axes) {
+    if (a.named()) {
+      if (a.sets.size() != a.labels.size() || a.values.size() != a.labels.size())
+        throw std::invalid_argument("sweep: named axis " + a.path + ": one label and one set list per cell");
+      for (std::size_t i = 0; i < a.labels.size(); ++i) {
+        try {
+          make(a.sets[i]);
+        } catch (const std::exception& e) {
+          throw std::invalid_argument(a.path + " '" + a.labels[i] + "': " + e.what());
+        }
+      }
+      continue;
+    }
     for (double v : a.values) {
       try {
         make({a.path + "=" + exact_text(v)});
@@ -143,6 +160,7 @@ sim::Scenario validate_sweep(const SweepSpec& spec, const ScenarioMaker& make) {
         throw std::invalid_argument("--grid '" + a.path + "=" + a.spec + "' (value " + exact_text(v) + "): " + e.what());
       }
     }
+  }
   return make({});
 }
 
@@ -188,7 +206,14 @@ StudyPlan sweep_plan(const SweepSpec& spec, const ScenarioMaker& make, const sim
   };
   p.failed = [L](const double* r) { return failed_any(L, r); };
   std::string grids;
-  for (const auto& a : spec.axes) grids += "grid " + a.path + "=" + a.spec + "\n";
+  for (const auto& a : spec.axes) {
+    grids += "grid " + a.path + "=" + a.spec + "\n";
+    for (std::size_t i = 0; i < a.labels.size(); ++i) {
+      grids += "cell " + a.labels[i];
+      for (const std::string& x : a.sets[i]) grids += " " + x;
+      grids += "\n";
+    }
+  }
   p.identity = "snarc sweep v1\ndraws " + std::to_string(spec.draws) + "\nseed " + std::to_string(spec.seed) + "\n" +
                grids + identity_extra;
   return p;

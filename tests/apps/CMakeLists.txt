@@ -33,3 +33,4 @@ if(TARGET snarc::studies AND MPI_CXX_FOUND AND MPIEXEC_EXECUTABLE)
   # Open MPI keeps allocations until exit: LeakSanitizer (asan preset) would flag them as ours.
   set_tests_properties(cli_mpi_identical PROPERTIES TIMEOUT 300 ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
 endif()
+target_sources(test_cli PRIVATE test_saturation_study.cpp)  # scenarios/studies/saturation.yaml: --study --quick

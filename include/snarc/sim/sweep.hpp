@@ -17,6 +17,12 @@ struct SweepAxis {
   std::string path;            ///< e.g. "trajectory.omega"
   std::string spec;            ///< as given, e.g. "0.5:2:7"
   std::vector<double> values;
+  /// A named-cell axis (a study file's `cells:`, docs/saturation-study.md): value i applies
+  /// every "path=value" of sets[i] at once and is printed as labels[i]; `values` are then the
+  /// indices 0..n-1. Both empty for a grid axis.
+  std::vector<std::string> labels;
+  std::vector<std::vector<std::string>> sets;
+  bool named() const { return !labels.empty(); }
 };
 
 struct SweepRow {
