@@ -1,7 +1,8 @@
 // The saturation study as data (scenarios/studies/saturation.yaml, docs/saturation-study.md):
 // its quick version runs through `snarc sweep --study --quick`, writes the expected rows, and
 // its paired ratio eq29 / tanh equals the one recomputed from `snarc montecarlo` per-run rows
-// of the same scenario and draws. Bad study files exit 2 with file, line and field.
+// of the same scenario and draws. Bad study files exit 2 with file, line and field. And the
+// load-step scenario of the robust term (scenarios/paper_load_step.yaml).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -139,4 +140,29 @@ TEST(SaturationStudy, BadStudyFilesExit2WithFileLineAndField) {
   const auto q = run_cli("sweep --quick --grid trajectory.omega=[1] -o out", dir);
   EXPECT_EQ(q.code, 2);
   EXPECT_NE(q.err.find("--quick: only with --study"), std::string::npos) << q.err;
+}
+
+// scenarios/paper_load_step.yaml: with the shipped gamma_d the robust term of (10) stays below
+// 1e-4 V; with gamma_d, gamma_alpha from the stated rule it works (> 0.1 V rms) and the peak
+// error after the 3 N m step at 10 s drops by more than a fifth on both joints (measured over
+// 20 s: 8.73 / 7.38 -> 5.85 / 4.04 mrad, docs/reproduction.md; 13 s here to stay fast).
+TEST(LoadStep, ScaledRobustTermWorksAndLowersThePeakAfterTheStep) {
+  const auto dir = scratch("load_step");
+  const auto r = run_cli("montecarlo builtin:paper_load_step --runs 1 --threads 1 --set timing.duration=13 "
+                         "--set timing.final_window=2 -o mc", dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto rows = csv_rows(slurp(dir / "mc" / "montecarlo.csv"));
+  ASSERT_EQ(rows.size(), 1u + 3 * 2);
+  const auto& h = rows[0];
+  const std::size_t c_ctrl = column(h, "controller"), c_joint = column(h, "joint"),
+                    c_settled = column(h, "e_M_settled[rad]"), c_robust = column(h, "rms_u_robust[V]");
+  std::map<std::string, std::vector<std::string>> by;  // "controller joint"
+  for (std::size_t i = 1; i < rows.size(); ++i) by[rows[i][c_ctrl] + " " + rows[i][c_joint]] = rows[i];
+  for (const char* j : {"1", "2"}) {
+    const auto& shipped = by.at(std::string("eq29 ") + j);
+    const auto& scaled = by.at(std::string("eq29_robust ") + j);
+    EXPECT_LT(std::stod(shipped[c_robust]), 1e-4) << j;
+    EXPECT_GT(std::stod(scaled[c_robust]), 0.1) << j;
+    EXPECT_LT(std::stod(scaled[c_settled]), 0.8 * std::stod(shipped[c_settled])) << j;
+  }
 }
