@@ -1,159 +1,92 @@
 #!/usr/bin/python3
-"""When does eq. (29) matter? One-factor-at-a-time study around the paper scenario.
+"""Heat maps of the saturation study (docs/saturation-study.md) from `snarc sweep --study` output.
 
-For every cell (one factor changed from the nominal scenario) it runs `snarc montecarlo`
-(K draws of the scenario's uncertainty, the same draws for every controller) and computes,
-per joint and index, the ratio eq29 / other for other in {tanh, unsaturated, pd}, paired by
-draw: the geometric mean of the per-draw ratios and a 95 % confidence interval (Student t on
-the log-ratios). A ratio below 1 favours eq29. Verdict per cell: "eq29 lower" / "eq29 higher"
-when the CI excludes 1 by more than the tolerance, "within noise" otherwise.
+Reads DIR/compare.csv (ratios reference / other per cell, joint and index, paired by draw) and
+DIR/terms.csv (rms of the terms of (10)); writes DIR/heatmap_<index>.png (log2 ratio; rows =
+cells, columns = other x joint; blue favours the reference) and DIR/terms.png (share of each
+term of (10) in rms(u) of the reference, per cell). Every number comes from the CSVs.
 
-Usage: saturation_study.py --snarc BIN --out DIR [--draws K] [--quick]
-Writes DIR/study.csv, DIR/study.md and (with matplotlib) DIR/heatmap_<index>.png.
+Usage: saturation_study.py DIR
 """
-import argparse
 import csv
 import math
 import os
-import subprocess
 import sys
 
-import numpy as np
+import matplotlib
 
-INDICES = [("e_f[rad]", "e_f"), ("rms_u[V]", "rms(u)"), ("tv_per_s[V/s]", "TV(u)/s"),
-           ("frac_at_limit[1]", "clamp share"), ("e_M_settled[rad]", "e_M after 1 s")]
-OTHERS = ["tanh", "unsaturated", "pd"]
-# Spread drawn per run (fractions; initial_q in rad): what makes the draws differ.
-BASE = ["timing.duration=20", "uncertainty.mass=0.1", "uncertainty.friction=0.2", "uncertainty.initial_q=0.05",
-        "controllers[eq29].allow_uncertified=true"]
-# factor -> list of (label, [--set ...]); the first cell of the study is the nominal one.
-FACTORS = {
-    "omega (rad/s)": [("0.5", ["trajectory.omega=0.5"]), ("2", ["trajectory.omega=2"])],
-    "u_max (V)": [("16", ["plant.joint_defaults.motor.u_max=16"])],
-    "payload m2 (kg)": [("8", ["plant.arm.m2=8"])],
-    "Coulomb Fc (N m)": [("2", ["plant.joint_defaults.friction.Fc=2", "plant.joint_defaults.friction.Fs=2.5"])],
-    "initial offset (rad)": [("0.5", ["initial.q=[0.5,-0.5]"])],
-    "encoder noise (rad)": [("1e-4", ["plant.joint_defaults.encoder.noise_std=1e-4"])],
-    "sample period (s)": [("0.004", ["timing.sample_period=0.004"])],
-}
-QUICK = {"omega (rad/s)": [("2", ["trajectory.omega=2"])]}
-
-
-def run_cell(snarc, out, name, sets, draws):
-    d = os.path.join(out, name)
-    cmd = [snarc, "montecarlo", "--runs", str(draws), "--threads", "1", "-o", d]
-    for s in BASE + sets:
-        cmd += ["--set", s]
-    p = subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
-    if p.returncode != 0:
-        sys.exit("saturation_study: cell %s failed (exit %d): %s\n%s" % (name, p.returncode, " ".join(cmd), p.stderr))
-    rows = {}
-    with open(os.path.join(d, "montecarlo.csv")) as f:
-        for r in csv.DictReader(f):
-            rows[(int(r["run"]), r["controller"], int(r["joint"]))] = r
-    return rows
-
-
-def ratio_ci(a, b):
-    """Geometric-mean ratio a/b over paired draws and its 95 % CI; NaN when undefined."""
-    a, b = np.asarray(a, float), np.asarray(b, float)
-    ok = (a > 0) & (b > 0) & np.isfinite(a) & np.isfinite(b)
-    if ok.sum() == 0:
-        both0 = np.all((a == 0) & (b == 0))
-        return (1.0, 1.0, 1.0) if both0 else (math.nan, math.nan, math.nan)
-    lr = np.log(a[ok] / b[ok])
-    m = lr.mean()
-    if len(lr) < 2:
-        return (math.exp(m), math.nan, math.nan)
-    tq = {1: 12.71, 2: 4.303, 3: 3.182, 4: 2.776, 5: 2.571, 6: 2.447, 7: 2.365, 8: 2.306, 9: 2.262}.get(len(lr) - 1, 1.96)
-    h = tq * lr.std(ddof=1) / math.sqrt(len(lr))
-    return (math.exp(m), math.exp(m - h), math.exp(m + h))
-
-
-def verdict(lo, hi, tol=0.01):
-    if not (math.isfinite(lo) and math.isfinite(hi)):
-        return "n/a"
-    if hi < 1 - tol:
-        return "eq29 lower"
-    if lo > 1 + tol:
-        return "eq29 higher"
-    return "within noise"
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
 
 
 def main():
-    ap = argparse.ArgumentParser()
-    ap.add_argument("--snarc", required=True)
-    ap.add_argument("--out", required=True)
-    ap.add_argument("--draws", type=int, default=3)
-    ap.add_argument("--quick", action="store_true", help="nominal + one cell (for the tests)")
-    a = ap.parse_args()
-    os.makedirs(a.out, exist_ok=True)
-    cells = [("nominal", "nominal", [])]
-    for fac, vals in (QUICK if a.quick else FACTORS).items():
-        for lab, sets in vals:
-            cells.append((fac, lab, sets))
-    results = []
-    for i, (fac, lab, sets) in enumerate(cells):
-        rows = run_cell(a.snarc, a.out, "cell%02d" % i, sets, a.draws)
-        for other in OTHERS:
-            for j in (1, 2):
-                for col, iname in INDICES:
-                    x = [float(rows[(k, "eq29", j)][col] or "nan") for k in range(a.draws)]
-                    y = [float(rows[(k, other, j)][col] or "nan") for k in range(a.draws)]
-                    g, lo, hi = ratio_ci(x, y)
-                    results.append(dict(factor=fac, value=lab, other=other, joint=j, index=iname, ratio=g, lo=lo,
-                                        hi=hi, verdict=verdict(lo, hi), eq29_mean=float(np.nanmean(x)),
-                                        other_mean=float(np.nanmean(y))))
-    keys = ["factor", "value", "other", "joint", "index", "ratio", "lo", "hi", "verdict", "eq29_mean", "other_mean"]
-    with open(os.path.join(a.out, "study.csv"), "w", newline="") as f:
-        w = csv.DictWriter(f, keys)
-        w.writeheader()
-        for r in results:
-            w.writerow(r)
-    # Markdown: one table per compared variant, rows = cells, columns = index x joint.
-    fmt = lambda r: "%.3g [%.3g, %.3g]" % (r["ratio"], r["lo"], r["hi"]) if math.isfinite(r["lo"]) else "%.3g" % r["ratio"]
-    md = ["# Saturation study: ratio eq29 / other (geometric mean over %d paired draws, 95 %% CI)\n" % a.draws,
-          "Below 1 favours eq29. Verdict marks: `<` eq29 lower (CI below 0.99), `>` eq29 higher (CI above 1.01), "
-          "`~` within noise.\n"]
-    mark = {"eq29 lower": "<", "eq29 higher": ">", "within noise": "~", "n/a": "?"}
-    for other in OTHERS:
-        md.append("\n## eq29 / %s\n" % other)
-        head = "| cell | " + " | ".join("%s j%d" % (n, j) for _, n in INDICES for j in (1, 2)) + " |"
-        md += [head, "|---" * (1 + 2 * len(INDICES)) + "|"]
-        for fac, lab, _ in cells:
-            cellr = {(r["index"], r["joint"]): r for r in results if r["factor"] == fac and r["value"] == lab and r["other"] == other}
-            md.append("| %s = %s | " % (fac, lab) + " | ".join(
-                "%s %s" % (mark[cellr[(n, j)]["verdict"]], fmt(cellr[(n, j)])) for _, n in INDICES for j in (1, 2)) + " |")
-    with open(os.path.join(a.out, "study.md"), "w") as f:
-        f.write("\n".join(md) + "\n")
-    # Heat maps (log2 ratio, joint 1 and 2 side by side), one per index.
-    try:
-        import matplotlib
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
-    except ImportError:
-        print("saturation_study: matplotlib missing, heat maps skipped")
-        return
-    labels = ["%s=%s" % (f, v) if f != "nominal" else "nominal" for f, v, _ in cells]
-    for _, iname in INDICES:
-        cols = ["%s j%d" % (o, j) for o in OTHERS for j in (1, 2)]
+    if len(sys.argv) != 2:
+        sys.exit("usage: saturation_study.py DIR (the -o folder of snarc sweep --study)")
+    d = sys.argv[1]
+    with open(os.path.join(d, "compare.csv")) as f:
+        rows = list(csv.DictReader(f))
+    if not rows:
+        sys.exit("saturation_study: %s/compare.csv has no rows" % d)
+    cells = list(dict.fromkeys(r["label"] for r in rows))
+    others = list(dict.fromkeys(r["other"] for r in rows))
+    joints = sorted(set(int(r["joint"]) for r in rows))
+    indices = list(dict.fromkeys(r["index"] for r in rows))
+    mark = {"lower": "<", "higher": ">", "within": "~", "n/a": "?"}
+    tp = os.path.join(d, "terms.csv")
+    ref = "reference"
+    if os.path.exists(tp):
+        with open(tp) as f:
+            ref = next(csv.DictReader(f))["controller"]
+    for idx in indices:
+        cols = ["%s j%d" % (o, j) for o in others for j in joints]
         m = np.full((len(cells), len(cols)), np.nan)
-        for ci, (fac, lab, _) in enumerate(cells):
-            for oi, o in enumerate(OTHERS):
-                for j in (1, 2):
-                    r = [x for x in results if x["factor"] == fac and x["value"] == lab and x["other"] == o
-                         and x["joint"] == j and x["index"] == iname][0]
-                    m[ci, 2 * oi + j - 1] = math.log2(r["ratio"]) if r["ratio"] > 0 else np.nan
-        fig, ax = plt.subplots(figsize=(7, 0.45 * len(cells) + 1.5))
-        lim = max(0.1, np.nanmax(np.abs(m)) if np.isfinite(m).any() else 1)
+        txt = [["" for _ in cols] for _ in cells]
+        for r in rows:
+            if r["index"] != idx:
+                continue
+            ci = cells.index(r["label"])
+            k = others.index(r["other"]) * len(joints) + joints.index(int(r["joint"]))
+            q = float(r["ratio"]) if r["ratio"] else math.nan
+            if q > 0 and math.isfinite(q):
+                m[ci, k] = math.log2(q)
+                txt[ci][k] = "%s%.2f" % (mark[r["verdict"]], q)
+        fig, ax = plt.subplots(figsize=(1.2 * len(cols) + 2.5, 0.38 * len(cells) + 1.6))
+        lim = max(0.05, float(np.nanmax(np.abs(m)))) if np.isfinite(m).any() else 1.0
         im = ax.imshow(m, cmap="RdBu_r", vmin=-lim, vmax=lim, aspect="auto")
+        for ci in range(len(cells)):
+            for k in range(len(cols)):
+                if txt[ci][k]:
+                    ax.text(k, ci, txt[ci][k], ha="center", va="center", fontsize=7)
         ax.set_xticks(range(len(cols)), cols, rotation=30, ha="right")
-        ax.set_yticks(range(len(cells)), labels)
-        ax.set_title("log2(eq29 / other): %s (blue: eq29 lower)" % iname)
+        ax.set_yticks(range(len(cells)), cells)
+        ax.set_title("log2(%s / other): %s (blue: %s lower)" % (ref, idx, ref))
         fig.colorbar(im, ax=ax)
         fig.tight_layout()
-        safe = iname.replace(" ", "_").replace("(", "").replace(")", "").replace("/", "_per_")
-        fig.savefig(os.path.join(a.out, "heatmap_%s.png" % safe), dpi=90)
+        fig.savefig(os.path.join(d, "heatmap_%s.png" % idx), dpi=90)
+        plt.close(fig)
+    # Terms of (10): share of rms(u) of the first controller listed (the reference).
+    if os.path.exists(tp):
+        with open(tp) as f:
+            t = list(csv.DictReader(f))
+        keys = [k for k in t[0] if k.startswith("rms_u_")]
+        total = [k for k in t[0] if k.startswith("rms_u[")][0]
+        fig, axes = plt.subplots(1, len(joints), figsize=(5 * len(joints), 0.3 * len(cells) + 1.8), sharey=True)
+        axes = np.atleast_1d(axes)
+        for ji, j in enumerate(joints):
+            sel = [r for r in t if r["controller"] == ref and int(r["joint"]) == j]
+            y = np.arange(len(sel))
+            left = np.zeros(len(sel))
+            for k, colr in zip(keys, ["tab:orange", "tab:blue", "tab:red"]):
+                v = np.array([float(r[k]) / float(r[total]) if r[k] else np.nan for r in sel])
+                axes[ji].barh(y, v, left=left, color=colr, label=k.split("[")[0].replace("rms_u_", ""))
+                left = left + np.nan_to_num(v)
+            axes[ji].set_yticks(y, [r["label"] for r in sel])
+            axes[ji].set_xlabel("rms(term) / rms(u), joint %d" % j)
+        axes[0].legend(loc="lower right", fontsize=8)
+        fig.suptitle("%s: the terms of (10) (robust term: red, invisible when dead)" % ref)
+        fig.tight_layout()
+        fig.savefig(os.path.join(d, "terms.png"), dpi=90)
         plt.close(fig)
 
 

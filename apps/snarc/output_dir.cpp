@@ -61,7 +61,7 @@ void check_name(const std::string& n) {
     if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) throw std::runtime_error("output file name with a control character");
 }
 
-// Figures are named by the figure writers: fig_*.png / .svg, overlay.png / .svg, and the
+// Figures are named by the figure writers: fig_*.png / .svg, overlay.png / .svg, terms.png / .svg, and the
 // sweep's heatmap_*.png / .svg.
 bool is_figure_name(const std::string& n) {
   const auto ends = [&](const char* s) {
@@ -69,7 +69,8 @@ bool is_figure_name(const std::string& n) {
     return n.size() >= k && n.compare(n.size() - k, k, s) == 0;
   };
   if (!ends(".png") && !ends(".svg")) return false;
-  return n.rfind("fig_", 0) == 0 || n.rfind("heatmap_", 0) == 0 || n == "overlay.png" || n == "overlay.svg";
+  return n.rfind("fig_", 0) == 0 || n.rfind("heatmap_", 0) == 0 || n == "overlay.png" || n == "overlay.svg" ||
+         n == "terms.png" || n == "terms.svg";
 }
 
 std::string hex(std::uint64_t v) {

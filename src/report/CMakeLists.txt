@@ -14,6 +14,7 @@ add_library(snarc_report STATIC
   gnuplot.cpp
   figure_run.cpp
   figure_overlay.cpp
+  figure_terms.cpp
   figures.cpp
   html_report.cpp
   tune_report.cpp

@@ -9,6 +9,7 @@
 #include <system_error>
 
 #include "figure_parts.hpp"
+#include "figure_terms.hpp"
 #include "format.hpp"
 #include "gnuplot.hpp"
 #include "snarc/report/report.hpp"
@@ -91,6 +92,9 @@ FigureResult make_figures(const std::string& dir, const sim::Scenario& s, const 
     return result;
   }
   draw(gnuplot, cairo, dir, "overlay", detail::overlay_figure(s, drawable), result);
+  // The terms of (10), when a controller has them (docs/outputs.md).
+  if (const auto with_terms = detail::runs_with_terms(runs); !with_terms.empty())
+    draw(gnuplot, cairo, dir, "terms", detail::terms_figure(s, with_terms), result);
   if (result.made && result.message.empty())
     result.message = "wrote " + std::to_string(result.files.size()) + " figure files" + (cairo ? "" : " (png terminal, no cairo)");
   return result;

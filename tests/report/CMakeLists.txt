@@ -19,3 +19,6 @@ endif()
 # Reports for any joint count (stdout width, joint names, figures for N = 7, 8 controllers).
 snarc_add_test(test_report_any_n SOURCES test_any_n.cpp LIBS snarc::report)
 target_include_directories(test_report_any_n PRIVATE ${PROJECT_SOURCE_DIR}/src/report)
+# terms.png: the rms of the terms of (10) per snarc controller.
+snarc_add_test(test_report_terms SOURCES test_figure_terms.cpp LIBS snarc::report)
+target_include_directories(test_report_terms PRIVATE ${PROJECT_SOURCE_DIR}/src/report)
