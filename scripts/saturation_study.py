@@ -3,8 +3,9 @@
 
 Reads DIR/compare.csv (ratios reference / other per cell, joint and index, paired by draw) and
 DIR/terms.csv (rms of the terms of (10)); writes DIR/heatmap_<index>.png (log2 ratio; rows =
-cells, columns = other x joint; blue favours the reference) and DIR/terms.png (share of each
-term of (10) in rms(u) of the reference, per cell). Every number comes from the CSVs.
+cells, columns = other x joint; blue favours the reference), DIR/claim.md (e_f and rms(u) of
+the reference against each other, per cell) and DIR/terms.png (share of each term of (10) in
+rms(u) of the reference, per cell). Every number comes from the CSVs.
 
 Usage: saturation_study.py DIR
 """
@@ -65,6 +66,20 @@ def main():
         fig.tight_layout()
         fig.savefig(os.path.join(d, "heatmap_%s.png" % idx), dpi=90)
         plt.close(fig)
+    # The claim table: per cell, e_f and rms(u) of the reference against each other, both joints.
+    by = {(r["label"], r["other"], r["index"], int(r["joint"])): r for r in rows}
+    head = "| cell | " + " | ".join("%s / %s %s" % (ref, o, i) for o in others for i in ("e_f", "rms_u")) + " |"
+    md = ["# %s against the others: e_f and rms(u), joints %s (mark ratio; `<` lower, `>` higher, `~` within)\n"
+          % (ref, " / ".join(str(j) for j in joints)), head, "|---" * (1 + 2 * len(others)) + "|"]
+    for c in cells:
+        parts = []
+        for o in others:
+            for i in ("e_f", "rms_u"):
+                parts.append(" / ".join("%s %.3f" % (mark[by[(c, o, i, j)]["verdict"]], float(by[(c, o, i, j)]["ratio"]))
+                                        if by.get((c, o, i, j)) and by[(c, o, i, j)]["ratio"] else "?" for j in joints))
+        md.append("| %s | %s |" % (c, " | ".join(parts)))
+    with open(os.path.join(d, "claim.md"), "w") as f:
+        f.write("\n".join(md) + "\n")
     # Terms of (10): share of rms(u) of the first controller listed (the reference).
     if os.path.exists(tp):
         with open(tp) as f:
