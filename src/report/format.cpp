@@ -26,6 +26,19 @@ std::string csv_number(double v) {
   return shortest(v);
 }
 
+std::string csv_text(const std::string& t) {
+  if (t.find_first_of(",\"\n\r") == std::string::npos) return t;
+  std::string out = "\"";
+  for (char c : t) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + "\"";
+}
+
+std::string md_cell(std::string t) {
+  for (char& c : t)
+    if (c == '|' || c == '\n' || c == '\r') c = ' ';
+  return t;
+}
+
 // Fixed notation with as many decimals as the significant digits need.
 std::string readable(double v, int digits) {
   if (std::isnan(v)) return "n/a";

@@ -17,6 +17,13 @@ std::string json_number(double v);
 /// CSV field: shortest round-trip text, "" for NaN, "inf" / "-inf" for infinities.
 std::string csv_number(double v);
 
+/// CSV field: the text as it is, or in double quotes (inner quotes doubled) when it holds a
+/// comma, a quote or a line break.
+std::string csv_text(const std::string& t);
+
+/// Markdown table cell: '|' and line breaks replaced by spaces.
+std::string md_cell(std::string t);
+
 /// Human-readable: `digits` significant digits in fixed notation (exponent only when tiny or
 /// huge), "n/a" for NaN, "inf" / "-inf" for infinities.
 std::string readable(double v, int digits = 4);

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "format.hpp"
@@ -77,20 +78,9 @@ void write_controller(detail::JsonWriter& w, const sim::ControllerStats& cs, con
   w.end_object();
 }
 
-// A CSV text field: quoted (with doubled quotes) when it holds a comma, quote or line break.
-std::string csv_text(const std::string& t) {
-  if (t.find_first_of(",\"\n\r") == std::string::npos) return t;
-  std::string out = "\"";
-  for (char c : t) out += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return out + "\"";
-}
-
-// Markdown table cells must not contain '|' or line breaks.
-std::string cell_text(std::string t) {
-  for (char& c : t)
-    if (c == '|' || c == '\n' || c == '\r') c = ' ';
-  return t;
-}
+// CSV fields and Markdown cells (format.hpp).
+using detail::csv_text;
+std::string cell_text(std::string t) { return detail::md_cell(std::move(t)); }
 
 // A Markdown table row from its cells.
 std::string row(const std::vector<std::string>& cells) {

@@ -29,19 +29,6 @@ const char* verdict_mark(int v) {
   }
 }
 
-std::string csv_text(const std::string& t) {
-  if (t.find_first_of(",\"\n\r") == std::string::npos) return t;
-  std::string out = "\"";
-  for (char c : t) out += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return out + "\"";
-}
-
-std::string md_text(std::string t) {
-  for (char& c : t)
-    if (c == '|' || c == '\n' || c == '\r') c = ' ';
-  return t;
-}
-
 // Three decimals ("nan" when undefined).
 std::string fixed3(double v) {
   if (!std::isfinite(v)) return "nan";
@@ -59,7 +46,7 @@ std::string controller_name(const sim::PairedResult& r, std::size_t c) {
 std::string paired_csv(const sim::PairedResult& r) {
   std::string out = "cell,label,other,joint,index,unit,ratio,lo,hi,verdict,pairs,zero_pairs,draws,ref_mean,other_mean\n";
   for (const sim::PairedRatio& x : r.rows) {
-    out += std::to_string(x.cell) + "," + csv_text(r.cell_labels[x.cell]) + "," + csv_text(r.others[x.other]) + "," +
+    out += std::to_string(x.cell) + "," + detail::csv_text(r.cell_labels[x.cell]) + "," + detail::csv_text(r.others[x.other]) + "," +
            std::to_string(x.joint + 1) + "," + r.indices[x.index] + "," + r.index_units[x.index] + "," +
            detail::csv_number(x.ratio) + "," + detail::csv_number(x.lo) + "," + detail::csv_number(x.hi) + "," +
            verdict_word(x.verdict) + "," + std::to_string(x.pairs) + "," + std::to_string(x.zero_pairs) + "," +
@@ -73,8 +60,8 @@ std::string paired_terms_csv(const sim::PairedResult& r, const std::string& u_un
   std::string out = "cell,label,controller,joint,rms_u_feedback[" + u_unit + "],rms_u_network[" + u_unit +
                     "],rms_u_robust[" + u_unit + "],rms_u[" + u_unit + "]\n";
   for (const sim::PairedTerms& t : r.terms) {
-    out += std::to_string(t.cell) + "," + csv_text(r.cell_labels[t.cell]) + "," +
-           csv_text(controller_name(r, t.controller)) + "," + std::to_string(t.joint + 1);
+    out += std::to_string(t.cell) + "," + detail::csv_text(r.cell_labels[t.cell]) + "," +
+           detail::csv_text(controller_name(r, t.controller)) + "," + std::to_string(t.joint + 1);
     for (double v : t.rms) {
       out += ',';
       out += detail::csv_number(v);
@@ -89,12 +76,12 @@ std::string paired_table(const sim::PairedResult& r, const std::string& u_unit) 
   for (const auto& x : r.rows) joints = std::max(joints, x.joint + 1);
   char tol[32];
   std::snprintf(tol, sizeof tol, "%g", r.tolerance);
-  std::string out = "## Paired comparison: " + md_text(r.reference) + " / other\n\n" +
+  std::string out = "## Paired comparison: " + detail::md_cell(r.reference) + " / other\n\n" +
                     "Geometric mean over " + std::to_string(r.draws) + " paired draws per cell, 95 % CI " +
-                    "(Student t on the log-ratios). Below 1 favours " + md_text(r.reference) + ". `<` CI below " +
+                    "(Student t on the log-ratios). Below 1 favours " + detail::md_cell(r.reference) + ". `<` CI below " +
                     "1 - " + tol + ", `>` above 1 + " + tol + ", `~` neither, `?` undefined.\n";
   for (std::size_t o = 0; o < r.others.size(); ++o) {
-    out += "\n### " + md_text(r.reference) + " / " + md_text(r.others[o]) + "\n\n| cell |";
+    out += "\n### " + detail::md_cell(r.reference) + " / " + detail::md_cell(r.others[o]) + "\n\n| cell |";
     std::string rule = "|---|";
     for (const auto& n : r.indices)
       for (std::size_t j = 0; j < joints; ++j) {
@@ -105,7 +92,7 @@ std::string paired_table(const sim::PairedResult& r, const std::string& u_unit) 
     out += "\n" + rule + "\n";
     for (std::size_t c = 0; c < r.cell_labels.size(); ++c) {
       out += "| ";
-      out += md_text(r.cell_labels[c]) + " |";
+      out += detail::md_cell(r.cell_labels[c]) + " |";
       for (std::size_t i = 0; i < r.indices.size(); ++i)
         for (std::size_t j = 0; j < joints; ++j)
           for (const sim::PairedRatio& x : r.rows)
@@ -125,7 +112,7 @@ std::string paired_table(const sim::PairedResult& r, const std::string& u_unit) 
          "| cell | controller | joint | feedback | network | robust | rms(u) |\n|---|---|---|---|---|---|---|\n";
   for (const sim::PairedTerms& t : r.terms) {
     if (!std::isfinite(t.rms[0])) continue;
-    out += "| " + md_text(r.cell_labels[t.cell]) + " | " + md_text(controller_name(r, t.controller)) + " | " +
+    out += "| " + detail::md_cell(r.cell_labels[t.cell]) + " | " + detail::md_cell(controller_name(r, t.controller)) + " | " +
            std::to_string(t.joint + 1) + " |";
     for (std::size_t k = 0; k < 3; ++k) {
       out += ' ';

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <stdexcept>
 #include <system_error>
+#include <utility>
 
 #include "format.hpp"
 #include "gnuplot.hpp"
@@ -21,18 +22,9 @@ using StatMember = sim::Stat sim::JointStats::*;
 const StatMember kMembers[] = {&sim::JointStats::rms_e, &sim::JointStats::rms_u, &sim::JointStats::e_M,
                                &sim::JointStats::e_f, &sim::JointStats::u_peak};
 
-std::string csv_text(const std::string& t) {
-  if (t.find_first_of(",\"\n\r") == std::string::npos) return t;
-  std::string out = "\"";
-  for (char c : t) out += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return out + "\"";
-}
-
-std::string cell_text(std::string t) {
-  for (char& c : t)
-    if (c == '|' || c == '\n' || c == '\r') c = ' ';
-  return t;
-}
+// CSV fields and Markdown cells (format.hpp).
+using detail::csv_text;
+std::string cell_text(std::string t) { return detail::md_cell(std::move(t)); }
 
 std::string type_of(const sim::SweepResult& r, std::size_t c) { return c < r.types.size() ? r.types[c] : ""; }
 
