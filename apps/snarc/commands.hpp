@@ -40,6 +40,10 @@ struct Options {
   std::string series = "full";        ///< run/compare --series full|every=K|none
   std::string series_format = "csv.gz";  ///< run/compare --series-format csv|csv.gz
   std::string series_precision = "resolution";  ///< run/compare --series-precision resolution|exact|1..17
+  std::string study;                  ///< sweep --study FILE (include/snarc/io/study_io.hpp)
+  bool quick = false;                 ///< sweep --quick: the study file's quick version
+  bool draws_given = false;           ///< sweep: --draws was on the command line
+  bool seed_given = false;            ///< sweep: --seed was on the command line
 };
 
 /// Loads the scenario named by o (file, "builtin:<name>" or "" for the built-in one).
