@@ -31,6 +31,7 @@ struct Options {
   double max_output = 4e9;            ///< run/compare --max-output, bytes
   bool json = false;                  ///< inspect --json
   std::string model;                  ///< run/compare/show --model FILE: scenario from the model alone
+  std::vector<std::string> model_joints;  ///< --joints a,b,...: the model joints --model drives
   std::string resume_dir;             ///< montecarlo/sweep --resume DIR
   bool allow_divergence = false;      ///< montecarlo/sweep: failed runs exit 0, not 3
   std::vector<std::string> grids;     ///< sweep --grid path=spec

@@ -44,6 +44,7 @@ int dispatch(int argc, char** argv) {
   add_sets(run, o);
   run->add_option("--controller", o.controller, "Run only this controller");
   run->add_option("--model", o.model, "Build the scenario from this MJCF/URDF model alone (instead of a scenario file)");
+  run->add_option("--joints", o.model_joints, "With --model: the joints to drive, in order (the others stay passive)")->delimiter(',');
   run->add_option("--max-output", o.max_output, "Refuse an -o output estimated above this many bytes (default 4e9)")
       ->check(CLI::PositiveNumber);
 
@@ -53,11 +54,13 @@ int dispatch(int argc, char** argv) {
   add_sets(cmp, o);
   cmp->add_flag("--list", o.list, "List the built-in scenarios");
   cmp->add_option("--model", o.model, "Build the scenario from this MJCF/URDF model alone (instead of a scenario file)");
+  cmp->add_option("--joints", o.model_joints, "With --model: the joints to drive, in order (the others stay passive)")->delimiter(',');
   cmp->add_option("--max-output", o.max_output, "As for run")->check(CLI::PositiveNumber);
 
   auto* show = app.add_subcommand("show", "Print the resolved scenario (every default filled in) as YAML");
   show->add_option("scenario", o.scenario, "Scenario YAML file (default: builtin:paper_scara)");
   show->add_option("--model", o.model, "Print the scenario snarc builds from this MJCF/URDF model");
+  show->add_option("--joints", o.model_joints, "With --model: the joints to drive, in order (the others stay passive)")->delimiter(',');
   add_sets(show, o);
 
   auto* mc = app.add_subcommand("montecarlo",
@@ -128,6 +131,10 @@ int dispatch(int argc, char** argv) {
   }
   if (run->parsed() && o.scenario.empty() && o.model.empty()) {
     std::cerr << "error: run: a scenario is required (a file, builtin:<name>, or --model FILE)\nrun 'snarc --help' for usage\n";
+    return snarc::app::kBadInput;
+  }
+  if (!o.model_joints.empty() && o.model.empty()) {
+    std::cerr << "error: --joints needs --model FILE (a scenario file names its joints in plant.joints)\n";
     return snarc::app::kBadInput;
   }
   // -o "" is a mistake, not "no files".

@@ -20,11 +20,22 @@ namespace {
 sim::Scenario build(const Options& o, std::string* text, bool refuse) {
   model::ModelPlan plan;
   try {
-    plan = model::plan_from_model(o.model);
+    plan = model::plan_from_model(o.model, o.model_joints, !refuse);
   } catch (const std::runtime_error& e) {
     throw io::ScenarioError(o.model, 0, 0, "", "", "", e.what());
   }
   const std::string name = "--model " + o.model;
+  // show --model on a model without some torque limit: the unsized text, the fields to set named.
+  if (!plan.missing_limits.empty()) {
+    std::cerr << "warning: --model " << o.model << ": no torque limit in the model for";
+    for (std::size_t i : plan.missing_limits)
+      std::cerr << " plant.joints[" << i << "] (" << plan.joints[i].name << ")";
+    std::cerr << "; the scenario below has .nan there (torque_limit, control_sat M and L, projection w_bar of that joint): "
+                 "set them and run it with snarc run FILE; its shares are not sized (sup||sigma||_1 taken as 1): "
+                 "lower w_bar until the certificate the run prints holds, or add the limit to the model\n";
+    if (text) *text = model::plan_yaml(plan, 0.0);
+    return sim::Scenario{};
+  }
   sim::Scenario s = io::load_scenario_text(model::plan_yaml(plan, 0.0), name, o.sets);
   const double sigma = sim::network_sigma_sup(s, 0);
   const std::string yaml = model::plan_yaml(plan, sigma);

@@ -138,7 +138,7 @@ std::string inspect_text(const Inspection& in) {
   }
   o << "\nactuators (" << im.actuators.size() << "):" << (im.actuators.empty() ? " none\n" : "\n");
   for (const ActuatorInfo& a : im.actuators)
-    o << "  " << a.name << " on " << (a.joint.empty() ? "(not a joint)" : a.joint) << ": " << a.kind
+    o << "  " << a.name << " on " << (!a.joint.empty() ? a.joint : !a.target.empty() ? a.target : std::string("(not a joint)")) << ": " << a.kind
       << " -> removed from the dynamics" << (a.limit.empty() ? "" : "; torque limit " + a.limit) << "\n";
   o << "\nrewritten for MuJoCo 2.2.2 / snarc:" << (im.rewrites.empty() ? " nothing\n" : "\n");
   for (const std::string& r : im.rewrites) o << "  - " << r << "\n";

@@ -354,6 +354,16 @@ void prepare_urdf(XMLElement* root, const fs::path& model_dir, const std::string
       << " ROS package:// URIs); their visual/collision elements were dropped: contacts are lost, the dynamics are not";
     out.notes.push_back(o.str());
   }
+  // Elements MuJoCo 2.2.2 does not model, stated once each.
+  std::string mimics;
+  for (XMLElement* j : all(root, "joint"))
+    if (const XMLElement* mm = j->FirstChildElement("mimic"))
+      mimics += (mimics.empty() ? "" : ", ") + attr(j, "name") + " (of " + attr(mm, "joint") + ")";
+  if (!mimics.empty())
+    out.notes.push_back("URDF <mimic> is not modelled by MuJoCo 2.2.2: " + mimics +
+                        " does not follow its leader: it moves on its own (passive unless driven; an MJCF <equality><joint> couples them)");
+  if (const std::size_t t = all(root, "transmission").size(); t > 0)
+    out.notes.push_back("URDF: " + std::to_string(t) + " <transmission> element(s) ignored (snarc applies joint torques itself)");
   for (XMLElement* j : all(root, "joint")) {
     const XMLElement* l = j->FirstChildElement("limit");
     if (!l || !j->Attribute("name")) continue;
@@ -507,6 +517,12 @@ ImportedModel import_model(const std::string& path) {
         } else if (!servo && ma->actuator_biastype[a] == mjBIAS_NONE && ma->actuator_ctrllimited[a]) {
           limit = std::min(-ma->actuator_ctrlrange[2 * a], ma->actuator_ctrlrange[2 * a + 1]) * std::fabs(gain) * gear;
           ai.limit = "ctrlrange x gain x gear = " + num(limit);
+        }
+        if (ma->actuator_trntype[a] == mjTRN_TENDON) {
+          const char* tn = mj_id2name(ma, mjOBJ_TENDON, ma->actuator_trnid[2 * a]);
+          ai.target = std::string("tendon ") + (tn ? tn : "?") + " (no joint torque limit read from it)";
+        } else if (ma->actuator_trntype[a] != mjTRN_JOINT) {
+          ai.target = "a site or body transmission (no joint torque limit read from it)";
         }
         if (ma->actuator_trntype[a] == mjTRN_JOINT) {
           const int jid = ma->actuator_trnid[2 * a];

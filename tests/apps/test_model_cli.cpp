@@ -98,7 +98,16 @@ TEST(ModelCli, RefusalsBeforeTheRun) {
   // No torque limit for a joint: the model fields / the scenario field to set.
   const auto nolim = run_cli("compare --model torque_arm6.xml", kData);
   EXPECT_EQ(nolim.code, 2);
-  EXPECT_NE(nolim.err.find("joint 'wrist_3' has no torque limit"), std::string::npos) << nolim.err;
+  EXPECT_NE(nolim.err.find("joint 6 'wrist_3' has no torque limit"), std::string::npos) << nolim.err;
+  EXPECT_NE(nolim.err.find("set plant.joints[5].torque_limit (N m)"), std::string::npos) << nolim.err;
+  EXPECT_NE(nolim.err.find("--joints shoulder_pan,"), std::string::npos) << nolim.err;
+  EXPECT_EQ(nolim.out, "");
+  // show --model prints it anyway: .nan placeholders and the field to set, exit 0.
+  const auto shown = run_cli("show --model torque_arm6.xml", kData);
+  EXPECT_EQ(shown.code, 0) << shown.err;
+  EXPECT_NE(shown.out.find("{mujoco_joint: wrist_3, torque_limit: .nan"), std::string::npos) << shown.out;
+  EXPECT_NE(shown.out.find("# SET plant.joints[5].torque_limit (N m)"), std::string::npos) << shown.out;
+  EXPECT_NE(shown.err.find("no torque limit in the model for plant.joints[5] (wrist_3)"), std::string::npos) << shown.err;
   const auto file = run_cli("run torque_arm6_nolimit.yaml", kData);
   EXPECT_EQ(file.code, 2);
   EXPECT_NE(file.err.find("set plant.joints[5].torque_limit"), std::string::npos) << file.err;
@@ -122,4 +131,63 @@ TEST(ModelCli, ScenarioFileOnTheServoArmTakesTheModelsLimits) {
   ASSERT_EQ(shown.code, 0);
   EXPECT_NE(shown.out.find("torque_limit: 87"), std::string::npos) << shown.out;
   EXPECT_NE(shown.out.find("torque_limit: 12"), std::string::npos);
+}
+
+// #11 "Done when": --model on the bundled 7- and 6-DOF arms completes with eq29 certified
+// against the model's own limits and zero clamps. Before the mode cap and the centre rule the
+// Panda diverged at t = 0.81 s (joint 2, 50 rad/s), so 2 s of simulation is enough to tell.
+TEST(ModelCli, BundledArmsRunFromTheModelAloneCertifiedWithoutClamps) {
+  const fs::path models = fs::path(SNARC_CLI_SOURCE_DIR) / "models";
+  const std::vector<std::pair<std::string, std::string>> arms = {
+      {"panda7.xml", "| eq29       | snarc | yes   | 10.80 of 12.00 (j5) |       0 |        0 | yes"},
+      {"ur5e.xml", "| eq29       | snarc | yes   | 25.20 of 28.00 (j4) |       0 |        0 | yes"}};
+  for (const auto& [file, row] : arms) {
+    const auto r = run_cli("run --model " + file + " --controller eq29 --set timing.duration=2 --set timing.final_window=1",
+                           models);
+    ASSERT_EQ(r.code, 0) << file << "\n" << r.err << r.out;
+    EXPECT_NE(r.out.find(row), std::string::npos) << file << "\n" << r.out;
+    const auto lim = column(r.out, "eq29", 5);
+    EXPECT_FALSE(lim.empty()) << r.out;
+    for (double l : lim) EXPECT_EQ(l, 0.0) << file;
+  }
+}
+
+// Files in the structure of Menagerie's panda.xml (classes, <general> servos, a tendon gripper
+// with an equality, contact exclude, include, missing meshes) and of franka_description's URDF
+// (world link, fixed joints, package:// meshes, mimic, transmissions): the partial case.
+TEST(ModelCli, RealRobotStructuresLoadAndDriveTheArmWithTheFingersPassive) {
+  const std::string arm = "--joints joint1,joint2,joint3,joint4,joint5,joint6,joint7";
+  const std::string shortrun = " --controller eq29 --set timing.duration=2 --set timing.final_window=1";
+  // All movable joints by default: the fingers have no torque limit (their actuator is on a tendon).
+  const auto all = run_cli("compare --model panda_hand9.xml", kData);
+  EXPECT_EQ(all.code, 2);
+  EXPECT_NE(all.err.find("joint 8 'finger_joint1' has no torque limit"), std::string::npos) << all.err;
+  EXPECT_NE(all.err.find("(--joints joint1,...)"), std::string::npos) << all.err;
+  const auto r = run_cli("run --model panda_hand9.xml " + arm + shortrun, kData);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("passive (free under gravity, their damping and the coupling): finger_joint1 finger_joint2"),
+            std::string::npos) << r.err;
+  EXPECT_NE(r.out.find("| eq29       | snarc | yes   | 10.80 of 12.00 (j5) |       0 |        0 | yes"), std::string::npos)
+      << r.out;
+  const auto insp = run_cli("inspect panda_hand9.xml", kData);
+  ASSERT_EQ(insp.code, 0) << insp.err;
+  EXPECT_NE(insp.out.find("actuator8 on tendon split (no joint torque limit read from it)"), std::string::npos) << insp.out;
+  // URDF: 8 joints driven (7 + finger_joint1, limits from <limit effort>), the mimic finger passive.
+  const auto u = run_cli("inspect franka_style.urdf", kData);
+  ASSERT_EQ(u.code, 0) << u.err;
+  EXPECT_NE(u.out.find("22 ROS package:// URIs"), std::string::npos) << u.out;
+  EXPECT_NE(u.out.find("finger_joint2 (of finger_joint1) does not follow its leader"), std::string::npos) << u.out;
+  EXPECT_NE(u.out.find("7 <transmission> element(s) ignored"), std::string::npos) << u.out;
+  const auto ur = run_cli("run --model franka_style.urdf" + shortrun, kData);
+  ASSERT_EQ(ur.code, 0) << ur.err;
+  EXPECT_NE(ur.out.find("| eq29       | snarc | yes   | 90.00 of 100.0 (j8) |       0 |        0 | yes"), std::string::npos)
+      << ur.out;
+  // --joints mistakes: an unknown name lists the valid ones; without --model; a joint twice.
+  const auto bad = run_cli("show --model panda_hand9.xml --joints joint1,shoulder", kData);
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_NE(bad.err.find("no joint named 'shoulder'; the model's joints are joint1, joint2"), std::string::npos) << bad.err;
+  EXPECT_EQ(run_cli("show servo_arm7.yaml --joints joint1", kData).code, 2);
+  const auto twice = run_cli("show --model panda_hand9.xml --joints joint1,joint1", kData);
+  EXPECT_EQ(twice.code, 2);
+  EXPECT_NE(twice.err.find("joint 'joint1' named twice"), std::string::npos) << twice.err;
 }

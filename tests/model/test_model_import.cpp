@@ -13,6 +13,7 @@
 
 #include "snarc/model/inspect.hpp"
 #include "snarc/model/model_import.hpp"
+#include "snarc/model/scenario_from_model.hpp"
 
 namespace fs = std::filesystem;
 using snarc::model::import_model;
@@ -181,4 +182,36 @@ TEST(ModelImport, InspectSamplesTheInertiaAndPrintsTheRules) {
   const std::string j = snarc::model::inspect_json(in);
   EXPECT_NE(j.find("\"name\": \"joint7\""), std::string::npos);
   EXPECT_NE(j.find("\"torque_limit\": 87"), std::string::npos);
+}
+
+// The sizing rule of --model (docs/mujoco.md "Scenario from a model"): the Panda's home
+// (qpos0, q2 = 0) lines up the axes of joints 1 and 3, where M^-1 diag(M_ii) spans 1:117 and
+// K1 = 30 M_ii gave a 1950 1/s velocity-loop mode (it diverged). The centre leaves such a pose
+// and the fastest mode is capped at rho_max; a well-conditioned home (servo_arm7) is kept.
+TEST(ScenarioFromModel, CentreLeavesASingularHomeAndTheFastestModeIsCapped) {
+  using snarc::model::plan_from_model;
+  const auto p = plan_from_model(std::string(SNARC_MODELS_DIR_TEST) + "/panda7.xml");
+  ASSERT_EQ(p.joints.size(), 7u);
+  EXPECT_GT(p.kappa_home, 20.0);
+  EXPECT_LE(p.kappa, 20.0);
+  EXPECT_FALSE(p.centre_note.empty());
+  EXPECT_LE(p.rho, snarc::model::rho_max() * (1 + 1e-6));
+  EXPECT_NEAR(snarc::model::rho_max(), 300.0, 1e-9);  // 0.5 x 30 / ((30 + 20) x 1 ms)
+  const auto im = import_model(std::string(SNARC_MODELS_DIR_TEST) + "/panda7.xml");
+  for (std::size_t i = 0; i < p.joints.size(); ++i) {
+    const auto& j = im.joints[im.joint_index(p.joints[i].name)];
+    EXPECT_GE(p.joints[i].centre - p.joints[i].amp, j.range_min) << p.joints[i].name;
+    EXPECT_LE(p.joints[i].centre + p.joints[i].amp, j.range_max) << p.joints[i].name;
+    EXPECT_GT(p.joints[i].k1, 0.0);
+  }
+  // The cap itself: the gains before it exceed rho_max on a model whose home is kept.
+  const auto s = plan_from_model(data("servo_arm7.xml"));
+  EXPECT_TRUE(s.centre_note.empty()) << s.centre_note;
+  EXPECT_GT(s.rho_initial, snarc::model::rho_max());
+  EXPECT_LE(s.rho, snarc::model::rho_max() * (1 + 1e-6));
+  EXPECT_NEAR(snarc::model::fastest_mode(s, [&] {
+                std::vector<double> k;
+                for (const auto& j : s.joints) k.push_back(j.k1);
+                return k;
+              }(), nullptr), s.rho, 1e-9 * s.rho);
 }

@@ -51,6 +51,7 @@ struct JointInfo {
 struct ActuatorInfo {
   std::string name;
   std::string joint;        ///< "" when not a joint transmission
+  std::string target;       ///< what it drives when not a joint ("tendon split ...")
   std::string kind;         ///< "motor", "position servo (kp 2000)", "general", ...
   std::string limit;        ///< what was read from it as a torque limit ("" none)
 };

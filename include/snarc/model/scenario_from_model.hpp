@@ -23,6 +23,7 @@ struct JointPlan {
   double bound = 0;          ///< N m, certified output bound designed: 0.9 torque_limit
   double feedback = 0;       ///< N m, control_sat M: 0.35 bound
   double network = 0;        ///< N m, network share: bound - feedback - alpha_bar
+  double k1 = 0;             ///< N m s/rad, K1_i after the mode cap (size_gains)
 };
 
 struct ModelPlan {
@@ -32,15 +33,41 @@ struct ModelPlan {
   double omega = 1.0;             ///< rad/s, shared by every joint (one period for the network)
   double alpha_bar = 0;           ///< N m
   double timestep = 0;            ///< s, plant step
+  /// Controlled block of M(q_d(t)) (row-major, joints x joints), 200 samples over a period.
+  std::vector<std::vector<double>> inertia_samples;
+  double rho_initial = 0;         ///< 1/s, max eig(M^-1 K1) with K1 = 30 max M_ii
+  double rho = 0;                 ///< 1/s, the same after size_gains
+  double kappa_home = 0;          ///< worst max/min eig(M^-1 diag M) on the path around home (-1: contacts)
+  double kappa = 0;               ///< the same around the chosen centre
+  std::string centre_note;        ///< why the centre left home ("" when it did not)
+  std::vector<std::size_t> missing_limits;  ///< controlled joints without a torque limit (placeholders)
 };
 
-/// Builds the plan. Throws std::runtime_error: unreadable model, no movable joint, a joint
-/// without a torque limit (naming the model fields that would give one).
-ModelPlan plan_from_model(const std::string& path);
+/// Builds the plan for the joints named in `only` (in that order; empty: every hinge/slide joint
+/// in model order, at most 8); the other hinge/slide joints are listed as passive. Throws
+/// std::runtime_error: unreadable model, no movable joint, an unknown, repeated or ball/free
+/// joint in `only`, a driven joint without a torque limit (naming the model fields, --joints and
+/// the scenario field that would give one).
+/// `placeholders` (show --model): a joint without a limit gets NaN (printed `.nan` with a comment
+/// naming plant.joints[i].torque_limit) instead of the error.
+ModelPlan plan_from_model(const std::string& path, const std::vector<std::string>& only = {},
+                          bool placeholders = false);
 
 /// Recomputes tau_peak, t_peak and m_max of every joint for its centre, amp and omega
 /// (mj_inverse every T/2000 over the slowest period; other joints at home, at rest).
 void inverse_dynamics_peaks(ModelPlan& p);
+
+/// Velocity-loop rate cap, 1/s: rho (k_d + Lambda) T_s <= 0.5 k_d, i.e. the sampling delay
+/// T_s must not eat more than half of the observer's damping k_d s^2 (docs/mujoco.md).
+double rho_max();
+
+/// Fastest closed-loop rate max_t max eig(M(q_d(t))^-1 diag(k1)) over inertia_samples (1/s);
+/// `mode` receives its eigenvector when not null.
+double fastest_mode(const ModelPlan& p, const std::vector<double>& k1, std::vector<double>* mode);
+
+/// K1_i = 30 x m_max_i, then lowered joint by joint (each by its share K1_i v_i^2 of the fastest
+/// mode v) until fastest_mode <= rho_max(). Fills JointPlan::k1, rho_initial, rho.
+void size_gains(ModelPlan& p);
 
 /// The scenario YAML of the plan; `sigma_sup1` = sup ||sigma(x_d)||_1 of its network (from a
 /// first load of the text made with sigma_sup1 = 0: the sizing pass, uncertified), to size
