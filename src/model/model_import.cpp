@@ -6,6 +6,7 @@
 #include <tinyxml2.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <array>
 #include <cmath>
 #include <filesystem>
@@ -56,13 +57,33 @@ bool regular(const fs::path& p) {
   return fs::is_regular_file(p, ec);
 }
 
-void load_doc(XMLDocument& doc, const fs::path& p, const std::string& main) {
-  if (!regular(p)) fail(main, "'" + p.string() + "' is not a regular file");
+// Every file the import reads or lets MuJoCo read (the model, its includes, meshes and other
+// assets) must be a regular file within input_limit_bytes(); `what` names its role.
+void check_input_file(const fs::path& p, const std::string& main, const std::string& what) {
+  std::error_code ec;
+  if (fs::exists(p, ec) && !fs::is_regular_file(p, ec))
+    fail(main, what + " '" + p.string() + "' is not a regular file (a FIFO, device, socket or folder): model files, "
+                                          "includes and meshes are read from regular files only");
+  const std::uintmax_t size = fs::file_size(p, ec);
+  if (!ec && size > input_limit_bytes())
+    fail(main, what + " '" + p.string() + "' is " + std::to_string(size) + " bytes, above the input limit of " +
+                   std::to_string(input_limit_bytes()) + " bytes; set SNARC_MAX_INPUT_BYTES to raise it");
+}
+
+void load_doc(XMLDocument& doc, const fs::path& p, const std::string& main, const std::string& what) {
+  check_input_file(p, main, what);
+  if (!regular(p)) fail(main, what + " '" + p.string() + "' not found");
   std::ifstream f(p, std::ios::binary);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  if (!f && !f.eof()) fail(main, "cannot read '" + p.string() + "'");
-  const std::string text = ss.str();
+  // At most limit + 1 bytes, so that a file that grows after the check cannot exhaust memory.
+  std::string text, chunk(1u << 16, '\0');
+  while (f && text.size() <= input_limit_bytes()) {
+    f.read(chunk.data(), static_cast<std::streamsize>(chunk.size()));
+    text.append(chunk.data(), static_cast<std::size_t>(f.gcount()));
+  }
+  if (f.bad()) fail(main, "cannot read '" + p.string() + "'");
+  if (text.size() > input_limit_bytes())
+    fail(main, what + " '" + p.string() + "' grew above the input limit of " + std::to_string(input_limit_bytes()) +
+                   " bytes while read; set SNARC_MAX_INPUT_BYTES to raise it");
   if (doc.Parse(text.c_str(), text.size()) != tinyxml2::XML_SUCCESS)
     fail(main, "'" + p.string() + "': XML error: " + (doc.ErrorStr() ? doc.ErrorStr() : "?"));
 }
@@ -88,7 +109,7 @@ void inline_includes(XMLDocument& doc, XMLElement* e, const fs::path& dir, const
       fail(main, "include cycle through '" + p.string() + "'");
     if (stack.size() > 32) fail(main, "includes nested deeper than 32");
     XMLDocument sub;
-    load_doc(sub, p, main);
+    load_doc(sub, p, main, "included file");
     XMLElement* root = sub.RootElement();
     if (!root) fail(main, "'" + p.string() + "' is empty");
     stack.push_back(fs::weakly_canonical(p));
@@ -190,6 +211,7 @@ void skip_missing_assets_mjcf(XMLElement* root, const fs::path& model_dir, const
       const bool asset = tag == "mesh" || tag == "texture" || tag == "skin" || tag == "hfield";
       if (asset && !file.empty()) {
         const fs::path p = resolve_asset(file, tag == "texture" ? dirs.texture : dirs.mesh);
+        if (!p.empty()) check_input_file(p, main, "<" + tag + "> file");
         if (p.empty() || !regular(p)) {
           if (tag == "hfield") fail(main, "height field file '" + file + "' not found: it is collision geometry; supply it");
           (p.empty() ? package : missing) += 1;
@@ -335,6 +357,7 @@ void prepare_urdf(XMLElement* root, const fs::path& model_dir, const std::string
           const std::string file = attr(m, "filename");
           const bool pkg = file.rfind("package://", 0) == 0;
           const fs::path p = meshdir / fs::path(file).filename();
+          check_input_file(p, main, "mesh file");
           if (!regular(p)) {
             if (!inertial && std::string(part) == "collision")
               fail(main, "link '" + attr(link, "name") + "' has no <inertial> and its collision mesh '" + file +
@@ -411,6 +434,16 @@ const char* joint_type(int t) {
 
 }  // namespace
 
+std::uintmax_t input_limit_bytes() {
+  // The scenario loader's rule (snarc::io::max_input_bytes): 16 MiB, or SNARC_MAX_INPUT_BYTES.
+  if (const char* v = std::getenv("SNARC_MAX_INPUT_BYTES")) {
+    char* end = nullptr;
+    const unsigned long long n = std::strtoull(v, &end, 10);
+    if (end != v && *end == '\0' && n > 0) return n;
+  }
+  return std::uintmax_t{16} << 20;
+}
+
 std::size_t ImportedModel::joint_index(const std::string& name) const {
   for (std::size_t i = 0; i < joints.size(); ++i)
     if (joints[i].name == name) return i;
@@ -430,7 +463,7 @@ ImportedModel import_model(const std::string& path) {
   out.path = path;
   const fs::path p(path);
   XMLDocument doc;
-  load_doc(doc, p, path);
+  load_doc(doc, p, path, "model file");
   XMLElement* root = doc.RootElement();
   if (!root) fail(path, "empty document");
   const std::string kind = root->Name();

@@ -6,6 +6,7 @@
 #include <sys/stat.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -214,4 +215,42 @@ TEST(ScenarioFromModel, CentreLeavesASingularHomeAndTheFastestModeIsCapped) {
                 for (const auto& j : s.joints) k.push_back(j.k1);
                 return k;
               }(), nullptr), s.rho, 1e-9 * s.rho);
+}
+
+// Includes and meshes get the scenario files' input rules: regular files only, at most
+// SNARC_MAX_INPUT_BYTES (16 MiB by default); the message names the file and its role.
+TEST(ModelImport, IncludesAndMeshesAreRegularFilesWithinTheInputLimit) {
+  const fs::path dir = fs::temp_directory_path() / "snarc_model_limits";
+  fs::remove_all(dir);
+  fs::create_directories(dir / "assets");
+  const std::string body =
+      "<worldbody><body><inertial mass='1' diaginertia='1 1 1'/><joint name='j' axis='0 0 1'/>"
+      "<geom type='mesh' mesh='m'/></body></worldbody>";
+  { std::ofstream(dir / "arm.xml") << "<mujoco><compiler meshdir='assets'/><include file='big.xml'/>" << body << "</mujoco>"; }
+  { std::ofstream(dir / "big.xml") << "<mujoco><asset><mesh name='m' file='m.stl'/></asset><!--" << std::string(3000, 'x') << "--></mujoco>"; }
+  ASSERT_EQ(mkfifo((dir / "assets" / "m.stl").c_str(), 0600), 0);
+  // A FIFO mesh: refused, not skipped as missing (reading it would block).
+  std::string e = error_of((dir / "arm.xml").string());
+  EXPECT_NE(e.find("<mesh> file '" + (dir / "assets" / "m.stl").string() + "' is not a regular file"), std::string::npos) << e;
+  fs::remove(dir / "assets" / "m.stl");
+  { std::ofstream(dir / "assets" / "m.stl") << std::string(5000, ' '); }
+  ASSERT_EQ(setenv("SNARC_MAX_INPUT_BYTES", "4000", 1), 0);
+  e = error_of((dir / "arm.xml").string());
+  EXPECT_NE(e.find("<mesh> file '" + (dir / "assets" / "m.stl").string() + "' is 5000 bytes, above the input limit of 4000 bytes; set SNARC_MAX_INPUT_BYTES"),
+            std::string::npos) << e;
+  ASSERT_EQ(setenv("SNARC_MAX_INPUT_BYTES", "2000", 1), 0);
+  e = error_of((dir / "arm.xml").string());
+  EXPECT_NE(e.find("included file '" + (dir / "big.xml").string() + "' is "), std::string::npos) << e;
+  EXPECT_NE(e.find("above the input limit of 2000 bytes"), std::string::npos) << e;
+  // URDF meshes too.
+  ASSERT_EQ(setenv("SNARC_MAX_INPUT_BYTES", "4000", 1), 0);
+  { std::ofstream(dir / "assets" / "l.stl") << std::string(5000, ' '); }
+  { std::ofstream(dir / "r.urdf") << "<robot name='r'><mujoco><compiler meshdir='assets'/></mujoco><link name='a'>"
+                                     "<inertial><mass value='1'/><inertia ixx='1' iyy='1' izz='1' ixy='0' ixz='0' iyz='0'/>"
+                                     "</inertial><visual><geometry><mesh filename='package://x/l.stl'/></geometry></visual></link></robot>"; }
+  e = error_of((dir / "r.urdf").string());
+  EXPECT_NE(e.find("mesh file '" + (dir / "assets" / "l.stl").string() + "' is 5000 bytes"), std::string::npos) << e;
+  ASSERT_EQ(unsetenv("SNARC_MAX_INPUT_BYTES"), 0);
+  EXPECT_EQ(snarc::model::input_limit_bytes(), std::uintmax_t{16} << 20);
+  fs::remove_all(dir);
 }

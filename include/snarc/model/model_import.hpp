@@ -18,6 +18,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <limits>
 #include <memory>
 #include <stdexcept>
@@ -79,6 +80,10 @@ ImportedModel import_model(const std::string& path);
 /// Compiles the rewritten document with MuJoCo (the caller owns the model, mj_deleteModel).
 /// `warning` receives MuJoCo's compiler warning. Throws std::runtime_error on failure.
 mjModel_* compile(const ImportedModel& m, std::string& warning);
+
+/// Largest model, include or mesh file the import reads or lets MuJoCo read, bytes: 16 MiB or
+/// SNARC_MAX_INPUT_BYTES, as for scenario files (snarc::io::max_input_bytes).
+std::uintmax_t input_limit_bytes();
 
 /// The import rules as printed by `snarc inspect` (several lines).
 std::string import_rules_text();
