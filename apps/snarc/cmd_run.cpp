@@ -55,7 +55,7 @@ int stage_and_commit(OutputDir& out, const sim::Scenario& s, const std::vector<s
   // Series row by row: the CSV text is never held whole in memory.
   for (const auto& r : runs) {
     const std::string name = "series_" + r.controller + ".csv";
-    out.write_with(name, [&](std::FILE* f) { return report::write_series_csv_to(f, r, s.plant.motors_enabled ? "V" : "N m"); });
+    out.write_with(name, [&](std::FILE* f) { return report::write_series_csv_to(f, r, s.plant.motors_enabled ? "V" : "N m", report::joint_names(s)); });
   }
   // Figures: a missing plotting tool is a stated skip; a failed figure is an error.
   const report::FigureResult fig = report::make_figures(out.path(), s, runs);

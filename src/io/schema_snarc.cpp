@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "schema.hpp"
+#include "snarc/sim/trajectory_limits.hpp"
 
 namespace snarc::io::detail {
 
@@ -234,7 +235,7 @@ void check_certificate(const Map& m, const Value& v, const sim::Scenario& s, con
     for (std::size_t i = 0; i < s.joints(); ++i)
       if (!c.allow_uncertified && c.control_sat[i].kind == core::SaturationKind::Identity)
         (m.has("control_sat") ? m.get("control_sat") : v)
-            .fail("control_sat kind identity on joint " + std::to_string(i) + " (no torque bound)",
+            .fail("control_sat kind identity on " + sim::joint_label(s, i) + " (no torque bound)",
                   "a bounded saturation (tanh or linear_tanh), or allow_uncertified: true");
     return;
   }
@@ -252,8 +253,8 @@ void check_certificate(const Map& m, const Value& v, const sim::Scenario& s, con
     if (bound <= limit) continue;
     const std::string lim = std::string(s.plant.motors_enabled ? "plant.joints[" + std::to_string(i) + "].motor.u_max"
                                                                : "plant.joints[" + std::to_string(i) + "].torque_limit");
-    v.fail("certified bound " + (bounded ? number_text(bound) : std::string("unbounded")) + unit + " on joint " +
-               std::to_string(i) + " (control_sat M " + number_text(c.control_sat[i].M) + " + network " +
+    v.fail("certified bound " + (bounded ? number_text(bound) : std::string("unbounded")) + unit + " on " +
+               sim::joint_label(s, i) + " (control_sat M " + number_text(c.control_sat[i].M) + " + network " +
                number_text(net) + " + alpha_bar " + number_text(c.alpha_bar) + ")",
            "a bound <= the actuator limit " + number_text(limit) + unit + " (" + lim + "), or allow_uncertified: true");
   }

@@ -9,6 +9,7 @@ add_library(snarc_report STATIC
   sweep_report.cpp
   markdown_table.cpp
   series_csv.cpp
+  series_columns.cpp  # per-joint column names (joint names from the model)
   atomic_write.cpp
   gnuplot.cpp
   figure_run.cpp

@@ -20,12 +20,12 @@ struct Column {
 };
 
 // Every column of the series, in the documented order.
-std::vector<Column> columns(const sim::Series& s, std::string_view u_unit) {
+std::vector<Column> columns(const sim::Series& s, std::string_view u_unit, const std::vector<std::string>& names) {
   const std::size_t n = s.joints;
   std::vector<Column> cols{{"t[s]", &s.t, 1, 0}};
   const auto per_joint = [&](const std::string& base, const std::vector<double>& v, const std::string& unit) {
     for (std::size_t i = 0; i < n; ++i)
-      cols.push_back({base + "_" + std::to_string(i + 1) + "[" + unit + "]", &v, n, i});
+      cols.push_back({joint_column_name(base, i, unit, names), &v, n, i});
   };
   const std::string u(u_unit);
   per_joint("q", s.q, "rad");
@@ -50,8 +50,8 @@ std::vector<Column> columns(const sim::Series& s, std::string_view u_unit) {
 // Header, then the samples; a value missing from a short column is an empty field too.
 // emit(text) receives the text in pieces of about 1 MB; false stops early.
 template <class Emit>
-bool emit_csv(const sim::RunResult& run, std::string_view u_unit, Emit&& emit) {
-  const std::vector<Column> cols = columns(run.series, u_unit);
+bool emit_csv(const sim::RunResult& run, std::string_view u_unit, const std::vector<std::string>& names, Emit&& emit) {
+  const std::vector<Column> cols = columns(run.series, u_unit, names);
   std::string out;
   for (std::size_t c = 0; c < cols.size(); ++c) out += (c > 0 ? "," : "") + cols[c].name;
   out += "\n";
@@ -72,17 +72,18 @@ bool emit_csv(const sim::RunResult& run, std::string_view u_unit, Emit&& emit) {
 
 }  // namespace
 
-std::string series_csv(const sim::RunResult& run, std::string_view u_unit) {
+std::string series_csv(const sim::RunResult& run, std::string_view u_unit, const std::vector<std::string>& names) {
   std::string all;
-  emit_csv(run, u_unit, [&all](const std::string& piece) {
+  emit_csv(run, u_unit, names, [&all](const std::string& piece) {
     all += piece;
     return true;
   });
   return all;
 }
 
-bool write_series_csv_to(std::FILE* f, const sim::RunResult& run, std::string_view u_unit) {
-  return emit_csv(run, u_unit, [f](const std::string& piece) {
+bool write_series_csv_to(std::FILE* f, const sim::RunResult& run, std::string_view u_unit,
+                         const std::vector<std::string>& names) {
+  return emit_csv(run, u_unit, names, [f](const std::string& piece) {
     return std::fwrite(piece.data(), 1, piece.size(), f) == piece.size();
   });
 }

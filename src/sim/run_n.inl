@@ -42,16 +42,17 @@ bool to_arr(const std::vector<double>& v, Arr<N>& a, const char* what, std::stri
 
 // Explains a refused certificate with its numbers.
 template <std::size_t N, std::size_t L>
-std::string certificate_message(const core::ControllerParams<double, N, L>& p, std::size_t joint) {
+std::string certificate_message(const core::ControllerParams<double, N, L>& p, std::size_t joint,
+                                const std::string& label) {
   const auto c = p.certificate();
   std::ostringstream o;
   if (!p.control_sat[joint].bounded()) {
-    o << "control_sat of joint " << joint << " is the identity: the output is not certified; set allow_uncertified: true to run it";
+    o << "control_sat of " << label << " is the identity: the output is not certified; set allow_uncertified: true to run it";
     return o.str();
   }
   const bool box = p.weight_set.kind == core::WeightSetKind::Box;
-  o << "certified bound " << c.bound[joint] << " exceeds the actuator limit " << p.output_limit[joint] << " on joint "
-    << joint << " (feedback M = " << c.feedback[joint] << " + network " << c.network[joint] << " [w_bar "
+  o << "certified bound " << c.bound[joint] << " exceeds the actuator limit " << p.output_limit[joint] << " on "
+    << label << " (feedback M = " << c.feedback[joint] << " + network " << c.network[joint] << " [w_bar "
     << p.weight_set.bound[joint] << (box ? " x sup||sigma||_1 " : " x sup||sigma||_2 ")
     << (box ? p.effective_sigma_sup1() : p.effective_sigma_sup()) << "] + robust alpha_bar " << c.robust[joint]
     << "); lower them or set allow_uncertified: true";
@@ -60,7 +61,7 @@ std::string certificate_message(const core::ControllerParams<double, N, L>& p, s
 
 // The paper's controller at the smallest network capacity that holds `count` centres.
 template <std::size_t N, std::size_t L>
-std::unique_ptr<detail::SimController<N>> make_snarc_l(const SnarcSpec& spec, const ReferenceFn<N>& ref,
+std::unique_ptr<detail::SimController<N>> make_snarc_l(const Scenario& s, const SnarcSpec& spec, const ReferenceFn<N>& ref,
                                                         const std::vector<double>& lim, std::string& err) {
   auto p = std::make_unique<core::ControllerParams<double, N, L>>();
   err = build_snarc_params<N, L>(spec, ref, lim, *p);
@@ -68,10 +69,10 @@ std::unique_ptr<detail::SimController<N>> make_snarc_l(const SnarcSpec& spec, co
   auto c = std::make_unique<detail::SnarcSim<N, L>>(*p);
   if (!core::ok(c->status())) {
     if (c->status() == core::Status::CertificateExceedsLimit) {
-      err = certificate_message(*p, c->joint());
+      err = certificate_message(*p, c->joint(), joint_label(s, c->joint()));
     } else {
       std::ostringstream o;
-      o << core::to_string(c->status()) << " (joint " << c->joint() << ")";
+      o << core::to_string(c->status()) << " (" << joint_label(s, c->joint()) << ")";
       err = o.str();
     }
     return nullptr;
@@ -89,7 +90,7 @@ std::unique_ptr<detail::SimController<N>> make_controller(const Scenario& s, con
     case ControllerType::Snarc: {
       const std::size_t n = cs.snarc.network.count;
       std::unique_ptr<SimController<N>> c;
-      const bool compiled = dispatch_network(n, [&](auto l) { c = make_snarc_l<N, decltype(l)::value>(cs.snarc, ref, lim, err); });
+      const bool compiled = dispatch_network(n, [&](auto l) { c = make_snarc_l<N, decltype(l)::value>(s, cs.snarc, ref, lim, err); });
       if (!compiled) err = "network.count: " + std::to_string(n) + " is outside 1.." + std::to_string(max_network_size());
       return c;
     }
@@ -273,7 +274,7 @@ RunResult run_n(const Scenario& s, std::size_t index, const RunOptions& opt) {
       const double qi = plant->q()[i], vi = plant->qd()[i];
       if (!std::isfinite(qi) || !std::isfinite(vi) || std::fabs(vi) > s.divergence_velocity) {
         std::ostringstream o;
-        o << "diverged at t = " << res.t_end << " s: joint " << i << " q = " << qi << " rad, qd = " << vi
+        o << "diverged at t = " << res.t_end << " s: " << joint_label(s, i) << " q = " << qi << " rad, qd = " << vi
           << " rad/s (limit |qd| <= " << s.divergence_velocity << ")";
         res.completed = false;
         res.error = o.str();

@@ -5,6 +5,7 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -190,4 +191,23 @@ TEST(ModelCli, RealRobotStructuresLoadAndDriveTheArmWithTheFingersPassive) {
   const auto twice = run_cli("show --model panda_hand9.xml --joints joint1,joint1", kData);
   EXPECT_EQ(twice.code, 2);
   EXPECT_NE(twice.err.find("joint 'joint1' named twice"), std::string::npos) << twice.err;
+}
+
+// Messages and CSV headers number joints from 1 and give the model's joint name.
+TEST(ModelCli, MessagesAndSeriesHeadersNameTheModelJoints) {
+  const auto cert = run_cli("run --model servo_arm7.xml --controller eq29 "
+                            "--set controllers[0].projection.w_bar=[100,100,100,100,100,100,100]", kData);
+  EXPECT_EQ(cert.code, 2);
+  EXPECT_NE(cert.err.find("exceeds the actuator limit 87 on joint 1 'joint1' (feedback M"), std::string::npos) << cert.err;
+  const fs::path out = fs::temp_directory_path() / "snarc_model_series_names";
+  fs::remove_all(out);
+  const auto r = run_cli("run --model servo_arm7.xml --controller eq29 --set timing.duration=0.2 "
+                         "--set timing.final_window=0.1 -o " + out.string(), kData);
+  ASSERT_EQ(r.code, 0) << r.err;
+  std::ifstream csv(out / "series_eq29.csv");
+  std::string header;
+  std::getline(csv, header);
+  EXPECT_EQ(header.rfind("t[s],q_1(joint1)[rad],q_2(joint2)[rad],", 0), 0u) << header;
+  EXPECT_NE(header.find(",u_cmd_7(joint7)[N m],"), std::string::npos) << header;
+  fs::remove_all(out);
 }

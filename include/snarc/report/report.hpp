@@ -24,7 +24,8 @@ std::string markdown_table(const sim::Scenario& s, const std::vector<sim::RunRes
 /// CSV of one run's series: t, then per joint q, q_d, e, q_meas, q_hat, q_hat_dot, u_cmd,
 /// u_applied, w_norm, then alpha (and x, y, x_d, y_d for planar arms). u_unit labels the
 /// command columns ("V", or "N m" when the motors are disabled). NaN is an empty field.
-std::string series_csv(const sim::RunResult& run, std::string_view u_unit = "V");
+std::string series_csv(const sim::RunResult& run, std::string_view u_unit = "V",
+                       const std::vector<std::string>& joint_names = {});
 
 struct FigureResult {
   bool made = false;      ///< false: skipped (message says why, e.g. gnuplot not installed)
@@ -67,6 +68,14 @@ void write_file_atomic_with(const std::string& path, const std::function<bool(st
 
 /// Writes series_csv(run, u_unit) to f in pieces of about 1 MB (never the whole text in
 /// memory); false when a write failed. Use with write_file_atomic_with.
-bool write_series_csv_to(std::FILE* f, const sim::RunResult& run, std::string_view u_unit = "V");
+bool write_series_csv_to(std::FILE* f, const sim::RunResult& run, std::string_view u_unit = "V",
+                         const std::vector<std::string>& joint_names = {});
+
+/// Per-joint series column: "q_2[rad]", or "q_2(shoulder_lift)[rad]" when names[i] is set
+/// (i 0-based; the header number is i + 1).
+std::string joint_column_name(std::string_view base, std::size_t i, std::string_view unit,
+                              const std::vector<std::string>& names);
+/// The model joint name of every scenario joint ("" for analytic plants): the `names` above.
+std::vector<std::string> joint_names(const sim::Scenario& s);
 
 }  // namespace snarc::report
