@@ -24,8 +24,13 @@ std::string markdown_table(const sim::Scenario& s, const std::vector<sim::RunRes
 /// CSV of one run's series: t, then per joint q, q_d, e, q_meas, q_hat, q_hat_dot, u_cmd,
 /// u_applied, w_norm, then alpha (and x, y, x_d, y_d for planar arms). u_unit labels the
 /// command columns ("V", or "N m" when the motors are disabled). NaN is an empty field.
-std::string series_csv(const sim::RunResult& run, std::string_view u_unit = "V",
-                       const std::vector<std::string>& joint_names = {});
+std::string series_csv(const sim::RunResult& run, std::string_view u_unit = "V");
+
+/// The header fields of series_csv for `joints` joints, in column order ("t[s]", "q_1[rad]",
+/// ..., "alpha[1]", then "x[m]", "y[m]", "x_d[m]", "y_d[m]" when has_task). With `joint_names`
+/// (joint_names(scenario)) the per-joint fields carry them: "q_1(shoulder_pan)[rad]".
+std::vector<std::string> series_csv_header(std::size_t joints, bool has_task, std::string_view u_unit = "V",
+                                           const std::vector<std::string>& joint_names = {});
 
 struct FigureResult {
   bool made = false;      ///< false: skipped (message says why, e.g. gnuplot not installed)
@@ -68,8 +73,7 @@ void write_file_atomic_with(const std::string& path, const std::function<bool(st
 
 /// Writes series_csv(run, u_unit) to f in pieces of about 1 MB (never the whole text in
 /// memory); false when a write failed. Use with write_file_atomic_with.
-bool write_series_csv_to(std::FILE* f, const sim::RunResult& run, std::string_view u_unit = "V",
-                         const std::vector<std::string>& joint_names = {});
+bool write_series_csv_to(std::FILE* f, const sim::RunResult& run, std::string_view u_unit = "V");
 
 /// Per-joint series column: "q_2[rad]", or "q_2(shoulder_lift)[rad]" when names[i] is set
 /// (i 0-based; the header number is i + 1).
