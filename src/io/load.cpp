@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "schema.hpp"
+#include "snarc/io/input_limit.hpp"
 #include "snarc/io/scenario_io.hpp"
 #include "snarc/sim/simulator.hpp"
 
@@ -177,12 +178,7 @@ sim::Scenario load_scenario_text(const std::string& text, const std::string& nam
 
 std::uintmax_t max_input_bytes() {
   // Documented default 16 MiB; SNARC_MAX_INPUT_BYTES overrides it.
-  if (const char* v = std::getenv("SNARC_MAX_INPUT_BYTES")) {
-    char* end = nullptr;
-    const unsigned long long n = std::strtoull(v, &end, 10);
-    if (end != v && *end == '\0' && n > 0) return n;
-  }
-  return std::uintmax_t{16} << 20;
+  return input_limit_from_env();
 }
 
 sim::Scenario load_scenario(const std::string& path, const std::vector<std::string>& overrides) {

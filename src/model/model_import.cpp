@@ -6,7 +6,6 @@
 #include <tinyxml2.h>
 
 #include <algorithm>
-#include <cstdlib>
 #include <array>
 #include <cmath>
 #include <filesystem>
@@ -15,6 +14,8 @@
 #include <map>
 #include <set>
 #include <sstream>
+
+#include "snarc/io/input_limit.hpp"
 
 namespace snarc::model {
 namespace {
@@ -434,15 +435,7 @@ const char* joint_type(int t) {
 
 }  // namespace
 
-std::uintmax_t input_limit_bytes() {
-  // The scenario loader's rule (snarc::io::max_input_bytes): 16 MiB, or SNARC_MAX_INPUT_BYTES.
-  if (const char* v = std::getenv("SNARC_MAX_INPUT_BYTES")) {
-    char* end = nullptr;
-    const unsigned long long n = std::strtoull(v, &end, 10);
-    if (end != v && *end == '\0' && n > 0) return n;
-  }
-  return std::uintmax_t{16} << 20;
-}
+std::uintmax_t input_limit_bytes() { return io::input_limit_from_env(); }
 
 std::size_t ImportedModel::joint_index(const std::string& name) const {
   for (std::size_t i = 0; i < joints.size(); ++i)

@@ -202,7 +202,7 @@ TEST(ModelCli, MessagesAndSeriesHeadersNameTheModelJoints) {
   const fs::path out = fs::temp_directory_path() / "snarc_model_series_names";
   fs::remove_all(out);
   const auto r = run_cli("run --model servo_arm7.xml --controller eq29 --set timing.duration=0.2 "
-                         "--set timing.final_window=0.1 -o " + out.string(), kData);
+                         "--set timing.final_window=0.1 --series-format csv -o " + out.string(), kData);
   ASSERT_EQ(r.code, 0) << r.err;
   std::ifstream csv(out / "series_eq29.csv");
   std::string header;
