@@ -7,6 +7,7 @@ add_library(snarc_report STATIC
   indices_json.cpp
   montecarlo_report.cpp
   sweep_report.cpp
+  paired_report.cpp
   markdown_table.cpp
   series_csv.cpp
   series_columns.cpp  # per-joint column names (joint names from the model)
@@ -14,6 +15,7 @@ add_library(snarc_report STATIC
   gnuplot.cpp
   figure_run.cpp
   figure_overlay.cpp
+  figure_terms.cpp
   figures.cpp
   html_report.cpp
   tune_report.cpp

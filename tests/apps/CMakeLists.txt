@@ -38,3 +38,4 @@ find_package(ZLIB REQUIRED)
 snarc_add_test(test_series_cli SOURCES test_series_cli.cpp LIBS ZLIB::ZLIB)
 target_compile_definitions(test_series_cli PRIVATE SNARC_CLI="$<TARGET_FILE:snarc>" SNARC_CLI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(test_series_cli snarc)
+target_sources(test_cli PRIVATE test_saturation_study.cpp)  # scenarios/studies/saturation.yaml: --study --quick
