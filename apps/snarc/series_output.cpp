@@ -473,7 +473,8 @@ void SeriesOutput::begin(const sim::SeriesLayout& layout) {
   if (!m.folder) return;
   m.path = m.folder() + "/" + series_file_name(layout.controller, m.opt);
   m.file = std::make_unique<SeriesFile>(m.path, m.opt.format == SeriesOptions::Format::CsvGz);
-  const std::vector<std::string> head = report::series_csv_header(layout.joints, layout.has_task, m.u_unit);
+  const std::vector<std::string> head = report::series_csv_header(layout.joints, layout.has_task, m.u_unit,
+                                                                        report::joint_names(m.scenario));
   for (std::size_t c = 0; c < head.size(); ++c) m.buf += (c > 0 ? "," : "") + head[c];
   m.buf += '\n';
 }

@@ -15,6 +15,8 @@
 #include <set>
 #include <sstream>
 
+#include "snarc/io/input_limit.hpp"
+
 namespace snarc::model {
 namespace {
 
@@ -56,13 +58,33 @@ bool regular(const fs::path& p) {
   return fs::is_regular_file(p, ec);
 }
 
-void load_doc(XMLDocument& doc, const fs::path& p, const std::string& main) {
-  if (!regular(p)) fail(main, "'" + p.string() + "' is not a regular file");
+// Every file the import reads or lets MuJoCo read (the model, its includes, meshes and other
+// assets) must be a regular file within input_limit_bytes(); `what` names its role.
+void check_input_file(const fs::path& p, const std::string& main, const std::string& what) {
+  std::error_code ec;
+  if (fs::exists(p, ec) && !fs::is_regular_file(p, ec))
+    fail(main, what + " '" + p.string() + "' is not a regular file (a FIFO, device, socket or folder): model files, "
+                                          "includes and meshes are read from regular files only");
+  const std::uintmax_t size = fs::file_size(p, ec);
+  if (!ec && size > input_limit_bytes())
+    fail(main, what + " '" + p.string() + "' is " + std::to_string(size) + " bytes, above the input limit of " +
+                   std::to_string(input_limit_bytes()) + " bytes; set SNARC_MAX_INPUT_BYTES to raise it");
+}
+
+void load_doc(XMLDocument& doc, const fs::path& p, const std::string& main, const std::string& what) {
+  check_input_file(p, main, what);
+  if (!regular(p)) fail(main, what + " '" + p.string() + "' not found");
   std::ifstream f(p, std::ios::binary);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  if (!f && !f.eof()) fail(main, "cannot read '" + p.string() + "'");
-  const std::string text = ss.str();
+  // At most limit + 1 bytes, so that a file that grows after the check cannot exhaust memory.
+  std::string text, chunk(1u << 16, '\0');
+  while (f && text.size() <= input_limit_bytes()) {
+    f.read(chunk.data(), static_cast<std::streamsize>(chunk.size()));
+    text.append(chunk.data(), static_cast<std::size_t>(f.gcount()));
+  }
+  if (f.bad()) fail(main, "cannot read '" + p.string() + "'");
+  if (text.size() > input_limit_bytes())
+    fail(main, what + " '" + p.string() + "' grew above the input limit of " + std::to_string(input_limit_bytes()) +
+                   " bytes while read; set SNARC_MAX_INPUT_BYTES to raise it");
   if (doc.Parse(text.c_str(), text.size()) != tinyxml2::XML_SUCCESS)
     fail(main, "'" + p.string() + "': XML error: " + (doc.ErrorStr() ? doc.ErrorStr() : "?"));
 }
@@ -88,7 +110,7 @@ void inline_includes(XMLDocument& doc, XMLElement* e, const fs::path& dir, const
       fail(main, "include cycle through '" + p.string() + "'");
     if (stack.size() > 32) fail(main, "includes nested deeper than 32");
     XMLDocument sub;
-    load_doc(sub, p, main);
+    load_doc(sub, p, main, "included file");
     XMLElement* root = sub.RootElement();
     if (!root) fail(main, "'" + p.string() + "' is empty");
     stack.push_back(fs::weakly_canonical(p));
@@ -190,6 +212,7 @@ void skip_missing_assets_mjcf(XMLElement* root, const fs::path& model_dir, const
       const bool asset = tag == "mesh" || tag == "texture" || tag == "skin" || tag == "hfield";
       if (asset && !file.empty()) {
         const fs::path p = resolve_asset(file, tag == "texture" ? dirs.texture : dirs.mesh);
+        if (!p.empty()) check_input_file(p, main, "<" + tag + "> file");
         if (p.empty() || !regular(p)) {
           if (tag == "hfield") fail(main, "height field file '" + file + "' not found: it is collision geometry; supply it");
           (p.empty() ? package : missing) += 1;
@@ -335,6 +358,7 @@ void prepare_urdf(XMLElement* root, const fs::path& model_dir, const std::string
           const std::string file = attr(m, "filename");
           const bool pkg = file.rfind("package://", 0) == 0;
           const fs::path p = meshdir / fs::path(file).filename();
+          check_input_file(p, main, "mesh file");
           if (!regular(p)) {
             if (!inertial && std::string(part) == "collision")
               fail(main, "link '" + attr(link, "name") + "' has no <inertial> and its collision mesh '" + file +
@@ -354,6 +378,16 @@ void prepare_urdf(XMLElement* root, const fs::path& model_dir, const std::string
       << " ROS package:// URIs); their visual/collision elements were dropped: contacts are lost, the dynamics are not";
     out.notes.push_back(o.str());
   }
+  // Elements MuJoCo 2.2.2 does not model, stated once each.
+  std::string mimics;
+  for (XMLElement* j : all(root, "joint"))
+    if (const XMLElement* mm = j->FirstChildElement("mimic"))
+      mimics += (mimics.empty() ? "" : ", ") + attr(j, "name") + " (of " + attr(mm, "joint") + ")";
+  if (!mimics.empty())
+    out.notes.push_back("URDF <mimic> is not modelled by MuJoCo 2.2.2: " + mimics +
+                        " does not follow its leader: it moves on its own (passive unless driven; an MJCF <equality><joint> couples them)");
+  if (const std::size_t t = all(root, "transmission").size(); t > 0)
+    out.notes.push_back("URDF: " + std::to_string(t) + " <transmission> element(s) ignored (snarc applies joint torques itself)");
   for (XMLElement* j : all(root, "joint")) {
     const XMLElement* l = j->FirstChildElement("limit");
     if (!l || !j->Attribute("name")) continue;
@@ -401,6 +435,8 @@ const char* joint_type(int t) {
 
 }  // namespace
 
+std::uintmax_t input_limit_bytes() { return io::input_limit_from_env(); }
+
 std::size_t ImportedModel::joint_index(const std::string& name) const {
   for (std::size_t i = 0; i < joints.size(); ++i)
     if (joints[i].name == name) return i;
@@ -420,7 +456,7 @@ ImportedModel import_model(const std::string& path) {
   out.path = path;
   const fs::path p(path);
   XMLDocument doc;
-  load_doc(doc, p, path);
+  load_doc(doc, p, path, "model file");
   XMLElement* root = doc.RootElement();
   if (!root) fail(path, "empty document");
   const std::string kind = root->Name();
@@ -507,6 +543,12 @@ ImportedModel import_model(const std::string& path) {
         } else if (!servo && ma->actuator_biastype[a] == mjBIAS_NONE && ma->actuator_ctrllimited[a]) {
           limit = std::min(-ma->actuator_ctrlrange[2 * a], ma->actuator_ctrlrange[2 * a + 1]) * std::fabs(gain) * gear;
           ai.limit = "ctrlrange x gain x gear = " + num(limit);
+        }
+        if (ma->actuator_trntype[a] == mjTRN_TENDON) {
+          const char* tn = mj_id2name(ma, mjOBJ_TENDON, ma->actuator_trnid[2 * a]);
+          ai.target = std::string("tendon ") + (tn ? tn : "?") + " (no joint torque limit read from it)";
+        } else if (ma->actuator_trntype[a] != mjTRN_JOINT) {
+          ai.target = "a site or body transmission (no joint torque limit read from it)";
         }
         if (ma->actuator_trntype[a] == mjTRN_JOINT) {
           const int jid = ma->actuator_trnid[2 * a];

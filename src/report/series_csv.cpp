@@ -59,14 +59,15 @@ bool emit_csv(const sim::RunResult& run, std::string_view u_unit, Emit&& emit) {
 
 }  // namespace
 
-std::vector<std::string> series_csv_header(std::size_t joints, bool has_task, std::string_view u_unit) {
+std::vector<std::string> series_csv_header(std::size_t joints, bool has_task, std::string_view u_unit,
+                                           const std::vector<std::string>& joint_names) {
   std::vector<std::string> h{"t[s]"};
   const std::string u(u_unit);
   const std::pair<const char*, std::string> per_joint[] = {{"q", "rad"},        {"q_d", "rad"},   {"e", "rad"},
                                                            {"q_meas", "rad"},   {"q_hat", "rad"}, {"q_hat_dot", "rad/s"},
                                                            {"u_cmd", u},        {"u_applied", u}, {"w_norm", "1"}};
   for (const auto& [base, unit] : per_joint)
-    for (std::size_t i = 0; i < joints; ++i) h.push_back(std::string(base) + "_" + std::to_string(i + 1) + "[" + unit + "]");
+    for (std::size_t i = 0; i < joints; ++i) h.push_back(joint_column_name(base, i, unit, joint_names));
   h.emplace_back("alpha[1]");
   if (has_task)
     for (const char* c : {"x[m]", "y[m]", "x_d[m]", "y_d[m]"}) h.emplace_back(c);

@@ -6,6 +6,7 @@
 #include <sys/stat.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -13,6 +14,7 @@
 
 #include "snarc/model/inspect.hpp"
 #include "snarc/model/model_import.hpp"
+#include "snarc/model/scenario_from_model.hpp"
 
 namespace fs = std::filesystem;
 using snarc::model::import_model;
@@ -181,4 +183,74 @@ TEST(ModelImport, InspectSamplesTheInertiaAndPrintsTheRules) {
   const std::string j = snarc::model::inspect_json(in);
   EXPECT_NE(j.find("\"name\": \"joint7\""), std::string::npos);
   EXPECT_NE(j.find("\"torque_limit\": 87"), std::string::npos);
+}
+
+// The sizing rule of --model (docs/mujoco.md "Scenario from a model"): the Panda's home
+// (qpos0, q2 = 0) lines up the axes of joints 1 and 3, where M^-1 diag(M_ii) spans 1:117 and
+// K1 = 30 M_ii gave a 1950 1/s velocity-loop mode (it diverged). The centre leaves such a pose
+// and the fastest mode is capped at rho_max; a well-conditioned home (servo_arm7) is kept.
+TEST(ScenarioFromModel, CentreLeavesASingularHomeAndTheFastestModeIsCapped) {
+  using snarc::model::plan_from_model;
+  const auto p = plan_from_model(std::string(SNARC_MODELS_DIR_TEST) + "/panda7.xml");
+  ASSERT_EQ(p.joints.size(), 7u);
+  EXPECT_GT(p.kappa_home, 20.0);
+  EXPECT_LE(p.kappa, 20.0);
+  EXPECT_FALSE(p.centre_note.empty());
+  EXPECT_LE(p.rho, snarc::model::rho_max() * (1 + 1e-6));
+  EXPECT_NEAR(snarc::model::rho_max(), 300.0, 1e-9);  // 0.5 x 30 / ((30 + 20) x 1 ms)
+  const auto im = import_model(std::string(SNARC_MODELS_DIR_TEST) + "/panda7.xml");
+  for (std::size_t i = 0; i < p.joints.size(); ++i) {
+    const auto& j = im.joints[im.joint_index(p.joints[i].name)];
+    EXPECT_GE(p.joints[i].centre - p.joints[i].amp, j.range_min) << p.joints[i].name;
+    EXPECT_LE(p.joints[i].centre + p.joints[i].amp, j.range_max) << p.joints[i].name;
+    EXPECT_GT(p.joints[i].k1, 0.0);
+  }
+  // The cap itself: the gains before it exceed rho_max on a model whose home is kept.
+  const auto s = plan_from_model(data("servo_arm7.xml"));
+  EXPECT_TRUE(s.centre_note.empty()) << s.centre_note;
+  EXPECT_GT(s.rho_initial, snarc::model::rho_max());
+  EXPECT_LE(s.rho, snarc::model::rho_max() * (1 + 1e-6));
+  EXPECT_NEAR(snarc::model::fastest_mode(s, [&] {
+                std::vector<double> k;
+                for (const auto& j : s.joints) k.push_back(j.k1);
+                return k;
+              }(), nullptr), s.rho, 1e-9 * s.rho);
+}
+
+// Includes and meshes get the scenario files' input rules: regular files only, at most
+// SNARC_MAX_INPUT_BYTES (16 MiB by default); the message names the file and its role.
+TEST(ModelImport, IncludesAndMeshesAreRegularFilesWithinTheInputLimit) {
+  const fs::path dir = fs::temp_directory_path() / "snarc_model_limits";
+  fs::remove_all(dir);
+  fs::create_directories(dir / "assets");
+  const std::string body =
+      "<worldbody><body><inertial mass='1' diaginertia='1 1 1'/><joint name='j' axis='0 0 1'/>"
+      "<geom type='mesh' mesh='m'/></body></worldbody>";
+  { std::ofstream(dir / "arm.xml") << "<mujoco><compiler meshdir='assets'/><include file='big.xml'/>" << body << "</mujoco>"; }
+  { std::ofstream(dir / "big.xml") << "<mujoco><asset><mesh name='m' file='m.stl'/></asset><!--" << std::string(3000, 'x') << "--></mujoco>"; }
+  ASSERT_EQ(mkfifo((dir / "assets" / "m.stl").c_str(), 0600), 0);
+  // A FIFO mesh: refused, not skipped as missing (reading it would block).
+  std::string e = error_of((dir / "arm.xml").string());
+  EXPECT_NE(e.find("<mesh> file '" + (dir / "assets" / "m.stl").string() + "' is not a regular file"), std::string::npos) << e;
+  fs::remove(dir / "assets" / "m.stl");
+  { std::ofstream(dir / "assets" / "m.stl") << std::string(5000, ' '); }
+  ASSERT_EQ(setenv("SNARC_MAX_INPUT_BYTES", "4000", 1), 0);
+  e = error_of((dir / "arm.xml").string());
+  EXPECT_NE(e.find("<mesh> file '" + (dir / "assets" / "m.stl").string() + "' is 5000 bytes, above the input limit of 4000 bytes; set SNARC_MAX_INPUT_BYTES"),
+            std::string::npos) << e;
+  ASSERT_EQ(setenv("SNARC_MAX_INPUT_BYTES", "2000", 1), 0);
+  e = error_of((dir / "arm.xml").string());
+  EXPECT_NE(e.find("included file '" + (dir / "big.xml").string() + "' is "), std::string::npos) << e;
+  EXPECT_NE(e.find("above the input limit of 2000 bytes"), std::string::npos) << e;
+  // URDF meshes too.
+  ASSERT_EQ(setenv("SNARC_MAX_INPUT_BYTES", "4000", 1), 0);
+  { std::ofstream(dir / "assets" / "l.stl") << std::string(5000, ' '); }
+  { std::ofstream(dir / "r.urdf") << "<robot name='r'><mujoco><compiler meshdir='assets'/></mujoco><link name='a'>"
+                                     "<inertial><mass value='1'/><inertia ixx='1' iyy='1' izz='1' ixy='0' ixz='0' iyz='0'/>"
+                                     "</inertial><visual><geometry><mesh filename='package://x/l.stl'/></geometry></visual></link></robot>"; }
+  e = error_of((dir / "r.urdf").string());
+  EXPECT_NE(e.find("mesh file '" + (dir / "assets" / "l.stl").string() + "' is 5000 bytes"), std::string::npos) << e;
+  ASSERT_EQ(unsetenv("SNARC_MAX_INPUT_BYTES"), 0);
+  EXPECT_EQ(snarc::model::input_limit_bytes(), std::uintmax_t{16} << 20);
+  fs::remove_all(dir);
 }
