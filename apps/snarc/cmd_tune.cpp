@@ -1,4 +1,4 @@
-// snarc tune SCENARIO -o DIR: tunes one snarc controller of the scenario (snarc::tune) and
+// snarc tune SCENARIO|--model FILE -o DIR: tunes one snarc controller of the scenario (snarc::tune) and
 // writes tuned.yaml, history.csv, tune.json, table.md, indices.json, scenario.yaml (the input)
 // and convergence.png/.svg. A progress line on a terminal; only the summary otherwise. Ctrl-C
 // stops after the evaluation in progress, keeps the best and writes everything (exit 130);
@@ -37,6 +37,7 @@ struct TuneCli {
   std::uint64_t seed = 1;
   int threads = 0;
   std::vector<std::string> fixes, bounds, choices;
+  const CLI::App* app = nullptr;  // the subcommand: which options were given (they override tune:)
 };
 
 namespace {
@@ -80,48 +81,60 @@ std::string slurp(const std::string& path) {
   return s.str();
 }
 
-tune::TuneOptions to_options(const TuneCli& c) {
-  tune::TuneOptions o;
-  o.controller = c.base.controller;
-  o.max_evals = c.evals;
-  o.max_time_s = c.time_s;
-  o.draws = c.draws;
-  o.holdout = c.holdout;
-  o.weight_rms = c.weight_rms;
-  o.weight_tv = c.weight_tv;
-  o.settle_time = c.settle;
-  o.stability_margin = c.margin;
-  o.global_fraction = c.global_fraction;
-  o.seed = c.seed;
-  o.threads = static_cast<unsigned>(c.threads);
-  o.robust = c.robust == "worst" ? tune::Robust::Worst : tune::Robust::Mean;
-  o.objective = c.objective == "task_rms"    ? tune::Objective::TaskRms
-                : c.objective == "e_M_after" ? tune::Objective::PeakAfter
-                : c.objective == "rms_u"     ? tune::Objective::RmsU
-                                             : tune::Objective::FinalError;
-  o.global = c.global == "esch" ? tune::GlobalAlgo::Esch
-             : c.global == "mlsl" ? tune::GlobalAlgo::Mlsl
-             : c.global == "none" ? tune::GlobalAlgo::None
-                                  : tune::GlobalAlgo::Crs2;
-  o.local = c.local == "sbplx" ? tune::LocalAlgo::Sbplx : c.local == "none" ? tune::LocalAlgo::None : tune::LocalAlgo::Bobyqa;
+// "K1[0]" -> "K1".
+std::string family_of(const std::string& name) { return name.substr(0, name.find('[')); }
+
+// A scenario entry is replaced by a command-line one of the same name, or of its family when
+// the command line names the whole family ("--fix kd=30" replaces tune.bounds.kd).
+template <class T>
+void drop_overridden(std::vector<T>& v, const std::string& cli_name) {
+  const bool whole = cli_name.find('[') == std::string::npos;
+  std::erase_if(v, [&](const T& e) { return e.name == cli_name || (whole && family_of(e.name) == cli_name); });
+}
+
+// The scenario's tune: section with the options given on the command line on top.
+tune::TuneOptions to_options(const TuneCli& c, sim::TuneSpec t) {
+  auto given = [&c](const char* opt) { return c.app != nullptr && c.app->count(opt) > 0; };
+  if (!c.base.controller.empty()) t.controller = c.base.controller;
+  if (given("--evals")) t.evals = c.evals;
+  if (given("--time")) t.time = c.time_s;
+  if (given("--draws")) t.draws = c.draws;
+  if (given("--holdout")) t.holdout = c.holdout;
+  if (given("--weight-rms")) t.weight_rms = c.weight_rms;
+  if (given("--weight-tv")) t.weight_tv = c.weight_tv;
+  if (given("--settle")) t.settle = c.settle;
+  if (given("--margin")) t.margin = c.margin;
+  if (given("--global-fraction")) t.global_fraction = c.global_fraction;
+  if (given("--seed")) t.seed = c.seed;
+  if (given("--robust")) t.robust = c.robust;
+  if (given("--objective")) t.objective = c.objective;
+  if (given("--global")) t.global = c.global;
+  if (given("--local")) t.local = c.local;
   for (const std::string& f : c.fixes) {
     const auto [n, v] = name_value(f, "--fix", "NAME=VALUE, e.g. kd=30");
-    o.fixes.push_back({n, number(v, "--fix " + f)});
+    drop_overridden(t.fixes, n);
+    drop_overridden(t.bounds, n);
+    t.fixes.push_back({n, number(v, "--fix " + f)});
   }
   for (const std::string& b : c.bounds) {
     const auto [n, v] = name_value(b, "--bound", "NAME=LO:HI, e.g. Lambda=5:100");
     const auto colon = v.find(':');
     if (colon == std::string::npos) bad("--bound " + b + ": expected NAME=LO:HI, e.g. Lambda=5:100");
-    o.bounds.push_back({n, number(v.substr(0, colon), "--bound " + b), number(v.substr(colon + 1), "--bound " + b)});
+    drop_overridden(t.fixes, n);
+    drop_overridden(t.bounds, n);
+    t.bounds.push_back({n, number(v.substr(0, colon), "--bound " + b), number(v.substr(colon + 1), "--bound " + b)});
   }
+  if (!c.choices.empty()) t.count_choices.clear();
   for (const std::string& ch : c.choices) {
     const auto [n, v] = name_value(ch, "--choices", "count=A,B,..., e.g. count=16,32,64");
     if (n != "count") bad("--choices " + ch + ": only the network width 'count' takes a set of choices");
     std::stringstream ss(v);
     std::string item;
-    while (std::getline(ss, item, ',')) o.count_choices.push_back(number(item, "--choices " + ch));
-    if (o.count_choices.empty()) bad("--choices " + ch + ": no values");
+    while (std::getline(ss, item, ',')) t.count_choices.push_back(number(item, "--choices " + ch));
+    if (t.count_choices.empty()) bad("--choices " + ch + ": no values");
   }
+  tune::TuneOptions o = tune::options_from_spec(t);
+  o.threads = static_cast<unsigned>(c.threads);
   return o;
 }
 
@@ -144,8 +157,9 @@ int run_tune(const TuneCli& c) {
     ~Restore() { std::signal(SIGINT, h); }
   } restore{old};
   const bool resuming = !c.resume.empty();
-  if (resuming && (!c.base.scenario.empty() || !c.base.sets.empty()))
-    bad("--resume " + c.resume + ": the scenario comes from " + c.resume + "/scenario.yaml; give no SCENARIO or --set");
+  if (resuming && (!c.base.scenario.empty() || !c.base.model.empty() || !c.base.sets.empty()))
+    bad("--resume " + c.resume + ": the scenario comes from " + c.resume +
+        "/scenario.yaml; give no SCENARIO, --model or --set");
   const std::string out_dir = !c.base.out_dir.empty() ? c.base.out_dir : c.resume;
   if (out_dir.empty()) bad("-o DIR is required (where tuned.yaml, history.csv and the report go)");
   sim::Scenario s;
@@ -153,10 +167,16 @@ int run_tune(const TuneCli& c) {
     Options o;
     o.scenario = c.resume + "/scenario.yaml";
     s = load(o);
+  } else if (!c.base.model.empty()) {
+    // --model: built as compare --model builds it; the torque-sufficiency check only warns,
+    // since the tuner moves the split between feedback and adaptive share it measures.
+    if (!c.base.scenario.empty())
+      throw io::ScenarioError(c.base.scenario, 0, 0, "", "", "", "give a scenario file or --model FILE, not both");
+    s = load_model_scenario(c.base, nullptr, false);
   } else {
     s = load(c.base);
   }
-  tune::TuneOptions opt = to_options(c);
+  tune::TuneOptions opt = to_options(c, s.tune);
   if (std::string e = opt.validate(); !e.empty()) bad(e);
   const std::string input_yaml = io::dump_scenario(s);
   const std::string fingerprint = opt.fingerprint() + ";scenario=" + fnv_hex(input_yaml);
@@ -228,7 +248,9 @@ TuneCommand add_tune(CLI::App& app) {
   TuneCli& c = *t.cli;
   auto* s = app.add_subcommand("tune", "Tune one snarc controller's gains, saturations, budget split and network (NLopt)");
   t.sub = s;
+  c.app = s;
   s->add_option("scenario", c.base.scenario, "Scenario YAML file (default: builtin:paper_scara)");
+  s->add_option("--model", c.base.model, "Build the scenario from this MJCF/URDF model alone, as compare --model does");
   s->add_option("-o,--out", c.base.out_dir, "Output folder: tuned.yaml, history.csv, tune.json, table.md, convergence.png");
   s->add_option("--set", c.base.sets, "Override a scenario value before validation (repeatable)")
       ->expected(1)

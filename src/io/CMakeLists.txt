@@ -11,6 +11,7 @@ add_library(snarc_io STATIC
   schema_initial.cpp
   schema_snarc.cpp
   schema_controller.cpp
+  schema_tune.cpp
   load.cpp
   overrides.cpp
   dump.cpp)

@@ -258,6 +258,26 @@ std::string dump_scenario(const sim::Scenario& s) {
         break;
     }
   }
+  // tune (snarc tune only), when the scenario has the section
+  if (s.tune.present) {
+    const sim::TuneSpec& tn = s.tune;
+    o << "tune:\n";
+    if (!tn.controller.empty()) o << "  controller: " << name_text(tn.controller) << "\n";
+    o << "  objective: " << tn.objective << "\n  robust: " << tn.robust << "\n  weight_rms: " << num(tn.weight_rms)
+      << "\n  weight_tv: " << num(tn.weight_tv) << "\n  settle: " << num(tn.settle) << "\n  draws: " << tn.draws
+      << "\n  holdout: " << tn.holdout << "\n  evals: " << tn.evals << "\n  time: " << num(tn.time)
+      << "\n  seed: " << tn.seed << "\n  margin: " << num(tn.margin) << "\n  global: " << tn.global
+      << "\n  local: " << tn.local << "\n  global_fraction: " << num(tn.global_fraction) << "\n";
+    if (!tn.fixes.empty()) {
+      o << "  fix:\n";
+      for (const auto& fx : tn.fixes) o << "    " << quote(fx.name) << ": " << num(fx.value) << "\n";
+    }
+    if (!tn.bounds.empty()) {
+      o << "  bounds:\n";
+      for (const auto& bd : tn.bounds) o << "    " << quote(bd.name) << ": [" << num(bd.lo) << ", " << num(bd.hi) << "]\n";
+    }
+    if (!tn.count_choices.empty()) o << "  choices: {count: " << list(tn.count_choices) << "}\n";
+  }
   return o.str();
 }
 

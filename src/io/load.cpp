@@ -53,11 +53,11 @@ sim::Scenario read_tree(YAML::Node root, Context ctx, const std::vector<std::str
   if (!root.IsDefined() || root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
   if (!root.IsMap())
     throw ScenarioError(ctx.file, root.Mark().line + 1, root.Mark().column + 1, "", "a document that is not a mapping",
-                        "a mapping with keys name, seed, timing, plant, trajectory, initial, uncertainty, controllers");
+                        "a mapping with keys name, seed, timing, plant, trajectory, initial, uncertainty, controllers, tune");
   for (const auto& o : overrides) ctx.overrides.emplace_back(detail::apply_override_path(root, o), o);
 
   const Value top(ctx, root, "");
-  const Map m(top, {"name", "seed", "timing", "plant", "trajectory", "initial", "uncertainty", "controllers"});
+  const Map m(top, {"name", "seed", "timing", "plant", "trajectory", "initial", "uncertainty", "controllers", "tune"});
   sim::Scenario s{};
   s.source = ctx.file;
   m.string("name", s.name);
@@ -69,6 +69,7 @@ sim::Scenario read_tree(YAML::Node root, Context ctx, const std::vector<std::str
   detail::read_uncertainty(section(m, ctx, "uncertainty"), s);
   if (!m.has("controllers")) m.require("controllers");
   detail::read_controllers(m.get("controllers"), s);
+  if (m.has("tune")) detail::read_tune(m.get("tune"), s);
 
   // What only the simulator can tell (workspace, certificate along the trajectory, ...).
   const std::string why = sim::check_scenario(s);

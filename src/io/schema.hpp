@@ -21,6 +21,8 @@ void read_trajectory(const Value& v, sim::Scenario& s);
 void read_initial(const Value& v, sim::Scenario& s);
 /// uncertainty: mass, friction, damping, motor, initial_q, disturbance, reseed_disturbance.
 void read_uncertainty(const Value& v, sim::Scenario& s);
+/// tune: the snarc tune section (after controllers: it names one and needs N and Ts).
+void read_tune(const Value& v, sim::Scenario& s);
 /// controllers: a sequence of controller entries (with base: inheritance).
 void read_controllers(const Value& v, sim::Scenario& s);
 

@@ -10,97 +10,25 @@
 #include "../sim/dispatch.hpp"  // the one table of compiled sizes
 #include "snarc/sim/reference.hpp"
 #include "snarc/sim/snarc_builder.hpp"
+#include "snarc/tune/variables.hpp"
 #include "space.hpp"
 
 namespace snarc::tune {
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
+using vars::Family;
+using vars::kFamilies;
+using vars::kInf;
+using vars::fmt;
 
-// One family of variables: per joint or scalar, scale, default bounds, validity, default fixed.
-struct Family {
-  const char* name;
-  bool per_joint;
-  Scale scale;
-  double lo, hi;         // default bounds (Lambda and kd: hi = margin / Ts)
-  double vlo, vhi;       // validity
-  bool open_lo, open_hi; // validity interval open at that end
-  bool fixed;            // fixed at the start value unless bounded
-  const char* meaning;
-};
-
-const Family kFamilies[] = {
-    {"K1", true, Scale::Log, 0.01, 100, 0, kInf, true, true, false, "diagonal of K1, output units per rad/s"},
-    {"Lambda", true, Scale::Log, 0.6, 0, 0, kInf, true, true, false, "diagonal of Lambda, 1/s"},
-    {"kd", false, Scale::Log, 0.5, 0, 0, kInf, true, true, false, "observer gain k_d, 1/s"},
-    {"Gamma_W", true, Scale::Log, 0.01, 1e4, 0, kInf, false, true, false, "learning rate Gamma_W"},
-    {"gamma_alpha", false, Scale::Log, 1e-3, 10, 0, kInf, false, true, false, "adaptation rate gamma_alpha"},
-    {"gamma_d", false, Scale::Log, 1, 1e4, 0, kInf, true, true, false, "gamma_d (gamma0; gamma_inf scaled alike)"},
-    {"err_M", true, Scale::Log, 0.005, 1, 0, kInf, true, true, true, "error saturation bound M_j, rad"},
-    {"err_knee", true, Scale::Linear, 0.05, 0.95, 0, 1, true, true, true, "error saturation knee L_j / M_j"},
-    {"ctl_knee", true, Scale::Linear, 0.05, 0.95, 0, 1, true, true, true, "control saturation knee L_i / M_i"},
-    {"share_fb", true, Scale::Linear, 0.02, 0.98, 0, 1, true, true, false,
-     "feedback share M_i / (budget U_i - alpha_bar); the network gets the rest"},
-    {"share_alpha", false, Scale::Linear, 0.001, 0.5, 0, 1, true, true, false,
-     "robust share alpha_bar / (budget min_i U_i)"},
-    {"budget", false, Scale::Linear, 0.5, 0.99, 0, 0.999, true, false, true,
-     "fraction of the actuator limit the certificate may use"},
-    {"width", false, Scale::Log, 0.05, 5, 0, kInf, true, true, false, "RBF width lambda (scaled inputs)"},
-    {"count", false, Scale::Linear, 1, 256, 1, 256, false, false, true, "network width l (from --choices)"},
-};
-
-const Family* find_family(const std::string& name) {
-  for (const Family& f : kFamilies)
-    if (name == f.name) return &f;
-  return nullptr;
-}
-
-std::string family_names() {
-  std::string s;
-  for (const Family& f : kFamilies) s += std::string(s.empty() ? "" : ", ") + f.name;
-  return s;
-}
-
-std::string fmt(double x) {
-  std::ostringstream o;
-  o.precision(6);
-  o << x;
-  return o.str();
-}
-
-std::string validity_text(const Family& f) {
-  std::string s = f.open_lo ? "(" : "[";
-  s += fmt(f.vlo) + ", " + (std::isinf(f.vhi) ? std::string("inf") : fmt(f.vhi));
-  s += f.open_hi ? ")" : "]";
-  return s;
-}
-
-bool valid(const Family& f, double x) {
-  if (!std::isfinite(x)) return false;
-  if (f.open_lo ? !(x > f.vlo) : !(x >= f.vlo)) return false;
-  if (f.open_hi ? !(x < f.vhi) : !(x <= f.vhi)) return false;
-  return true;
-}
+Scale scale_of(const Family& f) { return f.scale == vars::FamilyScale::Log ? Scale::Log : Scale::Linear; }
 
 // "K1[1]" -> ("K1", 1); "K1" -> ("K1", -1). Throws for a malformed name or joint.
-std::pair<const Family*, long> parse_name(const std::string& text, std::size_t joints, const char* flag) {
-  std::string fam = text;
+std::pair<const Family*, long> parse_name(const std::string& text, std::size_t joints, const std::string& where) {
+  const Family* f = nullptr;
   long joint = -1;
-  if (const auto b = text.find('['); b != std::string::npos) {
-    if (text.back() != ']')
-      throw std::invalid_argument(std::string(flag) + " " + text + ": malformed name (use NAME or NAME[joint])");
-    fam = text.substr(0, b);
-    const std::string idx = text.substr(b + 1, text.size() - b - 2);
-    char* end = nullptr;
-    joint = std::strtol(idx.c_str(), &end, 10);
-    if (idx.empty() || *end != '\0' || joint < 0 || static_cast<std::size_t>(joint) >= joints)
-      throw std::invalid_argument(std::string(flag) + " " + text + ": joint index must be 0.." +
-                                  std::to_string(joints - 1));
-  }
-  const Family* f = find_family(fam);
-  if (!f) throw std::invalid_argument(std::string(flag) + " " + text + ": unknown parameter (known: " + family_names() + ")");
-  if (joint >= 0 && !f->per_joint)
-    throw std::invalid_argument(std::string(flag) + " " + text + ": " + fam + " is one value, not per joint");
+  if (std::string why = vars::parse_name(text, joints, f, joint); !why.empty())
+    throw std::invalid_argument(where + ": " + why);
   return {f, joint};
 }
 
@@ -202,13 +130,19 @@ std::vector<Variable> make_space(const sim::Scenario& s, std::size_t index, cons
       Variable v;
       v.family = nm;
       v.name = f.per_joint ? nm + "[" + std::to_string(i) + "]" : nm;
-      v.scale = f.scale;
+      v.scale = scale_of(f);
       v.lo = f.lo;
       v.hi = (nm == "Lambda" || nm == "kd") ? rule_hi : f.hi;
       v.vlo = f.vlo;
       v.vhi = f.vhi;
       v.value = start(f, i);
       v.fixed = f.fixed;
+      // A start outside the default range (an arm in N m, not the paper's volts) widens it to
+      // a decade either side of the start; Lambda and kd keep the sampled-time upper limit.
+      if (v.scale == Scale::Log && v.value > 0 && std::isfinite(v.value) && (v.value < v.lo || v.value > v.hi)) {
+        v.lo = std::min(v.lo, v.value / 10);
+        if (nm != "Lambda" && nm != "kd") v.hi = std::max(v.hi, v.value * 10);
+      }
       if (nm == "count") v.fixed = opt.count_choices.empty();
       if (nm == "count" && !opt.count_choices.empty()) {
         v.choices = opt.count_choices;
@@ -219,25 +153,14 @@ std::vector<Variable> make_space(const sim::Scenario& s, std::size_t index, cons
     }
   }
   for (double c : opt.count_choices)
-    if (!(c >= 1 && c <= 256 && c == std::floor(c)))
-      throw std::invalid_argument("--choices count: " + fmt(c) + " is not an integer in [1, 256]");
+    if (std::string why = vars::check_choice(c); !why.empty()) throw std::invalid_argument("--choices count: " + why);
 
   // Bounds: finite, lo <= hi, inside the validity, lo > 0 on a log scale; they free the variable.
   for (const Bound& b : opt.bounds) {
-    const auto [f, joint] = parse_name(b.name, n, "--bound");
-    const std::string what = "--bound " + b.name + "=" + fmt(b.lo) + ":" + fmt(b.hi) + ": ";
-    if (std::string(f->name) == "count") throw std::invalid_argument(what + "the network width is chosen from --choices count=a,b,...");
-    if (!std::isfinite(b.lo) || !std::isfinite(b.hi)) throw std::invalid_argument(what + "bounds must be finite numbers");
-    if (b.lo > b.hi) throw std::invalid_argument(what + "lower bound above the upper bound");
-    if (!valid(*f, b.lo) || !valid(*f, b.hi))
-      throw std::invalid_argument(what + "outside the valid range " + validity_text(*f) + " of " + f->name + " (" +
-                                  f->meaning + ")");
-    if (f->scale == Scale::Log && !(b.lo > 0))
-      throw std::invalid_argument(what + f->name + " is searched on a log scale: the lower bound must be > 0");
-    if ((std::string(f->name) == "Lambda" || std::string(f->name) == "kd") && b.lo * ts > opt.stability_margin)
-      throw std::invalid_argument(what + "every value breaks the sampled-time rule Ts * " + f->name + " <= " +
-                                  fmt(opt.stability_margin) + " at Ts = " + fmt(ts) + " s (upper limit " +
-                                  fmt(rule_hi) + ")");
+    const std::string what = !b.where.empty() ? b.where : "--bound " + b.name + "=" + fmt(b.lo) + ":" + fmt(b.hi);
+    const auto [f, joint] = parse_name(b.name, n, what);
+    if (std::string why = vars::check_bound(*f, b.lo, b.hi, ts, opt.stability_margin); !why.empty())
+      throw std::invalid_argument(what + ": " + why);
     bool any = false;
     for (Variable& v : space)
       if (matches(v, f, joint)) {
@@ -246,22 +169,15 @@ std::vector<Variable> make_space(const sim::Scenario& s, std::size_t index, cons
         v.fixed = false;
         any = true;
       }
-    if (!any) throw std::invalid_argument(what + "this controller has no such parameter (its saturation kind has no knee?)");
+    if (!any) throw std::invalid_argument(what + ": this controller has no such parameter (its saturation kind has no knee?)");
   }
 
   // Fixes: the value must be valid, and meet (26) and the sampled-time rule where they apply.
   for (const Fix& fx : opt.fixes) {
-    const auto [f, joint] = parse_name(fx.name, n, "--fix");
-    const std::string nm = f->name;
-    const std::string what = "--fix " + fx.name + "=" + fmt(fx.value) + ": ";
-    if (!valid(*f, fx.value))
-      throw std::invalid_argument(what + "outside the valid range " + validity_text(*f) + " of " + nm + " (" +
-                                  f->meaning + ")");
-    if (nm == "Lambda" && !(fx.value > 0.5)) throw std::invalid_argument(what + "condition (26) needs Lambda > 0.5");
-    if ((nm == "Lambda" || nm == "kd") && fx.value * ts > opt.stability_margin)
-      throw std::invalid_argument(what + "breaks the sampled-time rule Ts * " + nm + " <= " + fmt(opt.stability_margin) +
-                                  " at Ts = " + fmt(ts) + " s (at most " + fmt(rule_hi) + ")");
-    if (nm == "count" && fx.value != std::floor(fx.value)) throw std::invalid_argument(what + "l must be an integer");
+    const std::string what = !fx.where.empty() ? fx.where : "--fix " + fx.name + "=" + fmt(fx.value);
+    const auto [f, joint] = parse_name(fx.name, n, what);
+    if (std::string why = vars::check_fix(*f, fx.value, ts, opt.stability_margin); !why.empty())
+      throw std::invalid_argument(what + ": " + why);
     bool any = false;
     for (Variable& v : space)
       if (matches(v, f, joint)) {
@@ -270,7 +186,7 @@ std::vector<Variable> make_space(const sim::Scenario& s, std::size_t index, cons
         v.choices.clear();
         any = true;
       }
-    if (!any) throw std::invalid_argument(what + "this controller has no such parameter (its saturation kind has no knee?)");
+    if (!any) throw std::invalid_argument(what + ": this controller has no such parameter (its saturation kind has no knee?)");
   }
 
   // The shares' start values follow from the start's M, alpha_bar and the budget in effect.

@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <string>
 #include <thread>
 
@@ -103,6 +104,38 @@ TEST(TuneCli, InterruptKeepsTheBestAndResumeCompletesIt) {
   const auto o = run_cli("tune --resume part --evals 16 --draws 1 --holdout 1", d);
   EXPECT_EQ(o.code, 2);
   EXPECT_NE(o.err.find("other options"), std::string::npos) << o.err;
+}
+
+// The scenario's tune: section drives the run; command-line options override it; a bad bound
+// in it exits 2 naming file, line and field, before anything runs.
+TEST(TuneCli, TuneSectionAndCommandLineOverrides) {
+  const auto d = scratch("tune_section");
+  const auto shown = run_cli("show builtin:paper_scara --set timing.duration=2 --set timing.final_window=1", d);
+  ASSERT_EQ(shown.code, 0) << shown.err;
+  auto write = [&](const std::string& name, const std::string& tune) {
+    std::ofstream(d / name) << shown.out << tune;
+  };
+  write("s.yaml", "tune:\n  controller: eq29\n  evals: 4\n  draws: 1\n  holdout: 1\n  fix: {kd: 25}\n");
+  const auto a = run_cli("tune s.yaml --threads 1 -o a", d);
+  ASSERT_EQ(a.code, 0) << a.err;
+  const std::string ha = slurp(d / "a" / "history.csv");
+  EXPECT_EQ(std::count(ha.begin(), ha.end(), '\n'), 2 + 4);
+  EXPECT_NE(ha.find("draws=1;"), std::string::npos);
+  // --evals and --bound kd (replacing the section's fix of kd) from the command line.
+  const auto b = run_cli("tune s.yaml --threads 1 --evals 3 --bound kd=10:100 -o b", d);
+  ASSERT_EQ(b.code, 0) << b.err;
+  const std::string hb = slurp(d / "b" / "history.csv");
+  EXPECT_EQ(std::count(hb.begin(), hb.end(), '\n'), 2 + 3);
+  EXPECT_NE(hb.find("bounds=kd=10:100,;fixes=;"), std::string::npos) << hb.substr(0, hb.find('\n'));
+  // A bad bound in the file: exit 2, file:line: field, nothing written.
+  const std::size_t lines = static_cast<std::size_t>(std::count(shown.out.begin(), shown.out.end(), '\n'));
+  write("bad.yaml", "tune:\n  bounds:\n    Lambda: [100, 5]\n");
+  const auto e = run_cli("tune bad.yaml -o c", d);
+  EXPECT_EQ(e.code, 2);
+  EXPECT_NE(e.err.find("bad.yaml:" + std::to_string(lines + 3) + ": tune.bounds.Lambda: lower bound above the upper bound"),
+            std::string::npos)
+      << e.err;
+  EXPECT_FALSE(fs::exists(d / "c"));
 }
 
 }  // namespace

@@ -17,6 +17,7 @@
 #include "snarc/plant/friction.hpp"
 #include "snarc/sim/trajectory.hpp"
 #include "snarc/sim/trajectory_joint.hpp"
+#include "snarc/sim/tune_spec.hpp"
 
 namespace snarc::sim {
 
@@ -157,6 +158,7 @@ struct Scenario {
   double max_work = 2e9;             ///< at most this many joint integration steps (all controllers; see sim/limits.hpp)
   std::vector<ControllerSpec> controllers;
   UncertaintySpec uncertainty{};     ///< used by Monte Carlo runs only
+  TuneSpec tune{};                   ///< used by snarc tune only
 
   std::size_t joints() const { return plant.joints.size(); }
 };

@@ -39,12 +39,14 @@ struct Variable {
 struct Bound {
   std::string name;
   double lo = 0, hi = 0;
+  std::string where = {};  ///< where it was given, for messages ("" = "--bound NAME=LO:HI")
 };
 
 /// "--fix kd=30" (all joints of a per-joint family, or one with "K1[0]").
 struct Fix {
   std::string name;
   double value = 0;
+  std::string where = {};  ///< where it was given, for messages ("" = "--fix NAME=VALUE")
 };
 
 /// The first term of the objective (each relative to the start candidate's value).
@@ -149,6 +151,9 @@ struct TuneResult {
   DrawStats start_search, tuned_search;         ///< on the search draws
   DrawStats start_holdout, tuned_holdout;       ///< on the held-out draws (never searched)
 };
+
+/// Options from a scenario's tune: section (sim::TuneSpec; defaults equal TuneOptions').
+TuneOptions options_from_spec(const sim::TuneSpec& t);
 
 /// The parameter space for controller `index` of s under `opt` (bounds and fixes applied).
 /// Throws std::invalid_argument naming the variable, the value and the allowed range.
