@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "cmd_pil.hpp"
 #include "cmd_tune.hpp"
 #include "commands.hpp"
 #include "guard.hpp"
@@ -24,6 +25,14 @@ void add_sets(CLI::App* c, Options& o) {
   c->add_option("--set", o.sets, "Override a scenario value before validation, e.g. controllers[0].kd=20 (repeatable)")
       ->expected(1)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+}
+
+// --series, --series-format, --series-precision (run and compare; checked in series_output.cpp).
+void add_series_options(CLI::App* c, Options& o) {
+  c->add_option("--series", o.series, "Series files: full, every=K (every K-th sample) or none (default full)");
+  c->add_option("--series-format", o.series_format, "Series file format: csv or csv.gz (default csv.gz)");
+  c->add_option("--series-precision", o.series_precision,
+                "Series digits: resolution (each column to its resolution, docs/outputs.md), exact, or 1..17 significant");
 }
 
 // What every study verb takes besides its own options.
@@ -46,6 +55,7 @@ int dispatch(int argc, char** argv) {
   run->add_option("--model", o.model, "Build the scenario from this MJCF/URDF model alone (instead of a scenario file)");
   run->add_option("--max-output", o.max_output, "Refuse an -o output estimated above this many bytes (default 4e9)")
       ->check(CLI::PositiveNumber);
+  add_series_options(run, o);
 
   auto* cmp = app.add_subcommand("compare", "Simulate every controller and compare (default: the built-in paper scenario)");
   cmp->add_option("scenario", o.scenario, "Scenario YAML file (default: builtin:paper_scara)");
@@ -54,6 +64,7 @@ int dispatch(int argc, char** argv) {
   cmp->add_flag("--list", o.list, "List the built-in scenarios");
   cmp->add_option("--model", o.model, "Build the scenario from this MJCF/URDF model alone (instead of a scenario file)");
   cmp->add_option("--max-output", o.max_output, "As for run")->check(CLI::PositiveNumber);
+  add_series_options(cmp, o);
 
   auto* show = app.add_subcommand("show", "Print the resolved scenario (every default filled in) as YAML");
   show->add_option("scenario", o.scenario, "Scenario YAML file (default: builtin:paper_scara)");
@@ -90,8 +101,9 @@ int dispatch(int argc, char** argv) {
   sw->add_option("scenario", o.scenario, "Scenario YAML file (default: builtin:paper_scara)");
   sw->add_option("--grid", o.grids, "path=lo:hi:count, path=lo:hi:count:log or path=[v1,v2,...] (repeatable)")
       ->expected(1)
-      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)
-      ->required();
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  sw->add_option("--study", o.study, "Study file: scenario, overrides, named cells, grids, draws, comparison (docs/saturation-study.md)");
+  sw->add_flag("--quick", o.quick, "With --study: the study file's quick version (its `quick` section)");
   sw->add_option("--draws", o.draws, "Monte Carlo draws per cell (0 = the nominal scenario once)")
       ->capture_default_str()
       ->check(CLI::Range(0LL, 100000000LL));
@@ -110,6 +122,7 @@ int dispatch(int argc, char** argv) {
   insp->add_flag("--json", o.json, "Print JSON instead of text");
 
   const auto tune = snarc::app::add_tune(app);
+  const auto pil = snarc::app::add_pil(app);
 
   // Command-line errors: help/version exit 0, everything else exits 2.
   try {
@@ -136,6 +149,8 @@ int dispatch(int argc, char** argv) {
       std::cerr << "error: -o: the folder name is empty\n";
       return snarc::app::kBadInput;
     }
+  o.draws_given = sw->count("--draws") > 0;
+  o.seed_given = sw->count("--seed") > 0;
   snarc::app::set_max_output_bytes(o.max_output);
   if (!o.out_dir.empty() && !rec->parsed()) snarc::app::set_interrupt_note("nothing was written: " + o.out_dir + " is unchanged");
   if (rec->parsed()) return snarc::app::cmd_recover(o);
@@ -143,6 +158,7 @@ int dispatch(int argc, char** argv) {
   if (cmp->parsed()) return snarc::app::cmd_compare(o);
   if (mc->parsed()) return snarc::app::cmd_montecarlo(o);
   if (tune.parsed()) return tune.run();
+  if (pil.parsed()) return pil.run();
   if (insp->parsed()) return snarc::app::cmd_inspect(o);
   if (sw->parsed()) return snarc::app::cmd_sweep(o);
   return snarc::app::cmd_show(o);
