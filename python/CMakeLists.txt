@@ -15,7 +15,7 @@ endif()
 message(STATUS "snarc: Python ${Python3_VERSION} + pybind11 ${pybind11_VERSION}, building snarc._snarc")
 
 # The libraries go into a shared object.
-foreach(lib snarc_plant snarc_mujoco snarc_model snarc_sim snarc_studies snarc_io snarc_report)
+foreach(lib snarc_plant snarc_mujoco snarc_model snarc_sim snarc_studies snarc_io snarc_report snarc_tune)
   if(TARGET ${lib})
     set_target_properties(${lib} PROPERTIES POSITION_INDEPENDENT_CODE ON)
   endif()
@@ -41,10 +41,11 @@ pybind11_add_module(snarc_python MODULE NO_EXTRAS
   ${PROJECT_SOURCE_DIR}/apps/snarc/scenario_source.cpp
   ${PROJECT_SOURCE_DIR}/apps/snarc/bundled.cpp
   ${PROJECT_SOURCE_DIR}/apps/snarc/model_source.cpp
+  ${PROJECT_SOURCE_DIR}/apps/snarc/tune_options.cpp
   ${CMAKE_BINARY_DIR}/apps/snarc/builtin_scenarios.cpp)
 target_include_directories(snarc_python PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/apps/snarc
                                                ${PROJECT_SOURCE_DIR}/src/sim)
-target_link_libraries(snarc_python PRIVATE snarc::io snarc::sim snarc::studies snarc::report)
+target_link_libraries(snarc_python PRIVATE snarc::io snarc::sim snarc::studies snarc::report snarc::tune)
 # scenario_source.cpp reads --model files through apps/snarc/model_source.cpp (snarc::model).
 if(TARGET snarc::model)
   target_link_libraries(snarc_python PRIVATE snarc::model)

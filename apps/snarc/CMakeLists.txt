@@ -14,6 +14,7 @@ add_executable(snarc
   cmd_run.cpp
   cmd_montecarlo.cpp
   cmd_tune.cpp
+  tune_options.cpp
   cmd_inspect.cpp
   model_source.cpp
   cmd_sweep.cpp

@@ -26,18 +26,9 @@
 #include "snarc/report/report.hpp"
 #include "snarc/report/tune_report.hpp"
 #include "snarc/tune/tune.hpp"
+#include "tune_options.hpp"
 
 namespace snarc::app {
-
-struct TuneCli {
-  Options base;  // scenario, -o, --set, --controller
-  std::size_t evals = 200, draws = 4, holdout = 8;
-  double time_s = 0, weight_rms = 0.2, weight_tv = 0.05, settle = 1.0, margin = 0.5, global_fraction = 0.6;
-  std::string robust = "mean", objective = "e_f", global = "crs2", local = "bobyqa", resume;
-  std::uint64_t seed = 1;
-  int threads = 0;
-  std::vector<std::string> fixes, bounds, choices;
-};
 
 namespace {
 
@@ -50,79 +41,12 @@ extern "C" void on_sigint(int) {
 
 [[noreturn]] void bad(const std::string& msg) { throw std::invalid_argument(msg); }
 
-double number(const std::string& text, const std::string& where) {
-  char* end = nullptr;
-  const double v = std::strtod(text.c_str(), &end);
-  if (text.empty() || *end != '\0') bad(where + ": '" + text + "' is not a number");
-  return v;
-}
-
-// "NAME=REST" -> (NAME, REST).
-std::pair<std::string, std::string> name_value(const std::string& text, const char* flag, const char* form) {
-  const auto eq = text.find('=');
-  if (eq == std::string::npos || eq == 0) bad(std::string(flag) + " " + text + ": expected " + form);
-  return {text.substr(0, eq), text.substr(eq + 1)};
-}
-
-std::string fnv_hex(const std::string& s) {
-  std::uint64_t h = 1469598103934665603ull;
-  for (unsigned char c : s) h = (h ^ c) * 1099511628211ull;
-  char b[20];
-  std::snprintf(b, sizeof b, "%016llx", static_cast<unsigned long long>(h));
-  return b;
-}
-
 std::string slurp(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) bad("--resume: cannot read " + path);
   std::ostringstream s;
   s << in.rdbuf();
   return s.str();
-}
-
-tune::TuneOptions to_options(const TuneCli& c) {
-  tune::TuneOptions o;
-  o.controller = c.base.controller;
-  o.max_evals = c.evals;
-  o.max_time_s = c.time_s;
-  o.draws = c.draws;
-  o.holdout = c.holdout;
-  o.weight_rms = c.weight_rms;
-  o.weight_tv = c.weight_tv;
-  o.settle_time = c.settle;
-  o.stability_margin = c.margin;
-  o.global_fraction = c.global_fraction;
-  o.seed = c.seed;
-  o.threads = static_cast<unsigned>(c.threads);
-  o.robust = c.robust == "worst" ? tune::Robust::Worst : tune::Robust::Mean;
-  o.objective = c.objective == "task_rms"    ? tune::Objective::TaskRms
-                : c.objective == "e_M_after" ? tune::Objective::PeakAfter
-                : c.objective == "rms_u"     ? tune::Objective::RmsU
-                                             : tune::Objective::FinalError;
-  o.global = c.global == "esch" ? tune::GlobalAlgo::Esch
-             : c.global == "mlsl" ? tune::GlobalAlgo::Mlsl
-             : c.global == "none" ? tune::GlobalAlgo::None
-                                  : tune::GlobalAlgo::Crs2;
-  o.local = c.local == "sbplx" ? tune::LocalAlgo::Sbplx : c.local == "none" ? tune::LocalAlgo::None : tune::LocalAlgo::Bobyqa;
-  for (const std::string& f : c.fixes) {
-    const auto [n, v] = name_value(f, "--fix", "NAME=VALUE, e.g. kd=30");
-    o.fixes.push_back({n, number(v, "--fix " + f)});
-  }
-  for (const std::string& b : c.bounds) {
-    const auto [n, v] = name_value(b, "--bound", "NAME=LO:HI, e.g. Lambda=5:100");
-    const auto colon = v.find(':');
-    if (colon == std::string::npos) bad("--bound " + b + ": expected NAME=LO:HI, e.g. Lambda=5:100");
-    o.bounds.push_back({n, number(v.substr(0, colon), "--bound " + b), number(v.substr(colon + 1), "--bound " + b)});
-  }
-  for (const std::string& ch : c.choices) {
-    const auto [n, v] = name_value(ch, "--choices", "count=A,B,..., e.g. count=16,32,64");
-    if (n != "count") bad("--choices " + ch + ": only the network width 'count' takes a set of choices");
-    std::stringstream ss(v);
-    std::string item;
-    while (std::getline(ss, item, ',')) o.count_choices.push_back(number(item, "--choices " + ch));
-    if (o.count_choices.empty()) bad("--choices " + ch + ": no values");
-  }
-  return o;
 }
 
 std::string mrad(const std::vector<double>& v) {
@@ -159,7 +83,7 @@ int run_tune(const TuneCli& c) {
   tune::TuneOptions opt = to_options(c);
   if (std::string e = opt.validate(); !e.empty()) bad(e);
   const std::string input_yaml = io::dump_scenario(s);
-  const std::string fingerprint = opt.fingerprint() + ";scenario=" + fnv_hex(input_yaml);
+  const std::string fingerprint = tune_fingerprint(opt, input_yaml);
   if (resuming) opt.replay = tune::parse_history_csv(slurp(c.resume + "/history.csv"), fingerprint, s.joints());
   OutputDir::check_target(out_dir);
 

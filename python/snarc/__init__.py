@@ -29,7 +29,8 @@ from ._snarc import (  # noqa: F401  (re-exported)
 
 __all__ = [
     "Controller", "Plant", "Reference", "Run", "Scenario", "ScenarioError", "SampleRejected", "Result", "MonteCarloResult",
-    "load_scenario", "simulate", "montecarlo", "joint_counts", "capacities",
+    "SweepResult", "TuneResult", "load_scenario", "simulate", "montecarlo", "sweep", "tune", "joint_counts",
+    "capacities",
 ]
 __version__ = "0.1.0"
 
@@ -143,11 +144,12 @@ class MonteCarloResult:
     joint: mean, std, median, p95, worst of rms_e, rms_u, e_M, e_f, u_peak). ``per_run``: the
     rows of montecarlo.csv as arrays, {controller: {index: ndarray (runs, N), "completed":
     (runs,) bool, "t_end": (runs,) s}}, index names as the CSV columns without units.
-    ``table`` (Markdown, as printed) and ``csv`` (montecarlo.csv) as text.
+    ``table`` (Markdown, as printed) and ``csv`` (montecarlo.csv) as text. ``failed``: draws
+    with a failed run (diverged, non-finite or unbuildable; the CLI exits 3 when it is > 0).
     """
 
     def __init__(self, scenario: Scenario, runs: int, seed: int, payload: tuple):
-        text, self.table, self.csv = payload
+        text, self.table, self.csv, self.failed = payload
         self.summary: dict = json.loads(text)
         self.per_run = _per_run(self.csv, scenario.controllers, scenario.joints, runs)
         self.scenario = scenario
@@ -185,7 +187,9 @@ def montecarlo(scenario: Union[Scenario, str, os.PathLike, None] = None, runs: i
     """Every controller on ``runs`` draws of the scenario's uncertainty, as ``snarc montecarlo``.
 
     threads: worker threads (0 = all cores); results do not depend on it. progress(done,
-    total) is called from the calling thread. overrides apply when scenario is not a Scenario.
+    total) is called from the calling thread with the GIL held, about 4 times a second; an
+    exception it raises stops the study and is re-raised here (Ctrl-C too). overrides apply
+    when scenario is not a Scenario. The GIL is released while the draws run.
     """
     if not isinstance(scenario, Scenario):
         scenario = load_scenario(scenario, list(overrides))
@@ -196,3 +200,184 @@ def montecarlo(scenario: Union[Scenario, str, os.PathLike, None] = None, runs: i
     if isinstance(threads, bool) or not isinstance(threads, int) or not 0 <= threads <= 4096:
         raise ValueError(f"threads: found {threads!r}, allowed 0..4096")
     return MonteCarloResult(scenario, runs, seed, _snarc._montecarlo(scenario, runs, seed, threads, progress))
+
+
+def _count(name: str, v, lo: int, hi: int) -> int:
+    """An integer in lo..hi, else the ValueError naming the argument (a TypeError for a non-integer)."""
+    if isinstance(v, bool) or not isinstance(v, int):
+        raise TypeError(f"{name}: expected an integer, got {type(v).__name__}")
+    if not lo <= v <= hi:
+        raise ValueError(f"{name}: found {v!r}, allowed {lo}..{hi}")
+    return v
+
+
+def _strings(name: str, v) -> list:
+    v = [v] if isinstance(v, str) else list(v)
+    for x in v:
+        if not isinstance(x, str):
+            raise TypeError(f"{name}: expected strings, got {type(x).__name__}")
+    return v
+
+
+class SweepResult:
+    """What sweep() returns.
+
+    ``summary``: the dict ``snarc sweep -o`` writes as sweep.json (axes, and one row per cell and
+    controller: runs, diverged, nonfinite, unbuildable, note, and per joint mean, std, median,
+    p95, worst of rms_e (rad), rms_u (V), e_M (rad), e_f (rad), u_peak (V)). ``axes``: list of
+    (path, values ndarray). ``table`` (sweep.md) and ``csv`` (sweep.csv) as text. ``failed``:
+    runs with a failed controller (the CLI exits 3 when it is > 0). ``scenario``: the base
+    scenario (no grid value applied).
+    """
+
+    def __init__(self, payload: tuple):
+        import numpy as np
+
+        text, self.table, self.csv, self.failed, self.scenario = payload
+        self.summary: dict = json.loads(text)
+        self.axes = [(a["path"], np.array(a["values"], dtype=float)) for a in self.summary["axes"]]
+        self.controllers: list = list(dict.fromkeys(r["controller"] for r in self.summary["rows"]))
+
+    @property
+    def shape(self) -> tuple:
+        """Values per axis, in grid order."""
+        return tuple(len(v) for _, v in self.axes)
+
+    def grid(self, index: str = "e_f", controller: Union[None, str] = None, joint: int = 0,
+             stat: str = "mean"):
+        """One index over the grid: ndarray of shape ``self.shape`` (axis k along dimension k),
+        NaN where the cell could not be built. index: rms_e, rms_u, e_M, e_f, u_peak; stat: mean,
+        std, median, p95, worst (over the cell's draws); joint 0-based; controller: a name (None:
+        the first)."""
+        import numpy as np
+
+        name = self.controllers[0] if controller is None else controller
+        if name not in self.controllers:
+            raise KeyError(f"{name!r}: no such controller (there are: {', '.join(self.controllers)})")
+        out = np.full(self.shape, np.nan)
+        for r in self.summary["rows"]:
+            if r["controller"] != name:
+                continue
+            joints = r["joints"]
+            if not 0 <= joint < len(joints):
+                raise IndexError(f"joint: found {joint}, allowed 0..{len(joints) - 1}")
+            v = joints[joint][index][stat]
+            out[tuple(r["index"])] = np.nan if v is None else v
+        return out
+
+    def __repr__(self) -> str:
+        return f"snarc.SweepResult({self.scenario.name!r}, shape={self.shape}, draws={self.summary['draws']})"
+
+
+def sweep(scenario: Union[Scenario, str, os.PathLike, None] = None, grids: Sequence[str] = (), *, draws: int = 0,
+          seed: int = 1, threads: int = 0, force: bool = False, overrides: Iterable[str] = (),
+          progress: Optional[Callable[[int, int], None]] = None) -> SweepResult:
+    """Every controller over the cartesian product of ``grids``, as ``snarc sweep``.
+
+    grids: ``"path=lo:hi:count"``, ``"path=lo:hi:count:log"`` or ``"path=[v1,v2,...]"`` over any
+    ``--set`` path (the last grid varies fastest). scenario: a path, YAML text,
+    ``"builtin:<name>"`` or None (the paper scenario), loaded with overrides then each cell's
+    values, as the CLI does; a Scenario is re-read from its resolved YAML (show()), so values
+    derived from a swept one at load time keep the scenario's. draws: Monte Carlo draws per cell
+    (0: the nominal scenario once); draw k of every cell is the same draw (seed). force: allow
+    more than 10000 cells. progress(done, total) as in montecarlo(). Bad grids, paths or values
+    raise ValueError with the CLI's message. The GIL is released while the cells run.
+    """
+    if isinstance(scenario, Scenario):
+        source, ov = scenario.show(), []
+    else:
+        source = "" if scenario is None else os.fspath(scenario) if isinstance(scenario, os.PathLike) else scenario
+        if not isinstance(source, str):
+            raise TypeError(f"scenario: expected a Scenario, a path, YAML text or 'builtin:<name>', got "
+                            f"{type(source).__name__}")
+        ov = _strings("overrides", overrides)
+    g = _strings("grids", grids)
+    if not g:
+        raise ValueError("sweep: give at least one --grid path=values")
+    _count("draws", draws, 0, 100000000)
+    _count("seed", seed, 0, 2**64 - 1)
+    _count("threads", threads, 0, 4096)
+    return SweepResult(_snarc._sweep(source, ov, g, draws, seed, threads, bool(force), progress))
+
+
+class TuneResult:
+    """What tune() returns (as ``snarc tune -o``, without files).
+
+    ``tuned``: the scenario with the tuned controller (``tuned.show()`` is tuned.yaml).
+    ``summary``: tune.json as a dict (space, best, start/tuned indices on the nominal, search and
+    held-out draws). ``table``: table.md; ``history_csv``: history.csv. ``history``: one entry
+    per evaluation as arrays: ``values`` (evals, variables) in physical units (``names`` order),
+    ``objective`` (evals,), ``best_objective`` (evals,) best so far, ``rejected`` (evals,) bool,
+    ``stage`` list ("start", "global", "local"). ``best``: {variable: value} of the best
+    evaluation; ``best_index``; ``stop_reason``.
+    """
+
+    def __init__(self, d: dict):
+        self.tuned: Scenario = d["tuned"]
+        self.controller: str = d["controller"]
+        self.summary: dict = json.loads(d["json"])
+        self.table: str = d["table"]
+        self.history_csv: str = d["history_csv"]
+        self.names: list = d["names"]
+        self.history = {k: d[k] for k in ("values", "objective", "best_objective", "rejected", "stage")}
+        self.best_index: int = d["best"]
+        self.best: dict = dict(zip(self.names, (float(x) for x in d["values"][self.best_index])))
+        self.stop_reason: str = d["stop_reason"]
+
+    def __repr__(self) -> str:
+        return (f"snarc.TuneResult({self.controller!r}, evals={len(self.history['objective'])}, "
+                f"best={self.history['objective'][self.best_index]:.4g}, stop={self.stop_reason!r})")
+
+
+def _pairs(name: str, v, form) -> list:
+    """{NAME: value} or "NAME=..." strings -> the CLI's strings."""
+    if isinstance(v, dict):
+        return [form(k, x) for k, x in v.items()]
+    return _strings(name, v)
+
+
+def tune(scenario: Union[Scenario, str, os.PathLike, None] = None, *, controller: Optional[str] = None,
+         evals: int = 200, draws: int = 4, holdout: int = 8, time: float = 0.0, robust: str = "mean",
+         objective: str = "e_f", settle: float = 1.0, weight_rms: float = 0.2, weight_tv: float = 0.05,
+         seed: int = 1, threads: int = 0, global_algo: str = "crs2", local_algo: str = "bobyqa",
+         global_fraction: float = 0.6, margin: float = 0.5, fix=(), bound=(), choices: Sequence[int] = (),
+         overrides: Iterable[str] = (), progress: Optional[Callable[[int, int, float], None]] = None) -> TuneResult:
+    """Tune one snarc controller of the scenario, as ``snarc tune`` (docs/tuning.md).
+
+    controller: its name (None: the first snarc one). evals: evaluations, the start included;
+    draws / holdout: draws of the uncertainty per candidate / for the re-check; time: wall budget
+    (s, 0 = none); robust: mean | worst; objective: e_f | task_rms | e_M_after | rms_u; settle (s)
+    for e_M_after; weight_rms, weight_tv: weights of rms(e) and TV(u) relative to the start;
+    global_algo: crs2 | esch | mlsl | none; local_algo: bobyqa | sbplx | none; margin: the
+    sampled-time rule Ts * max(kd, Lambda_i) <= margin. fix: {"kd": 30} or ["kd=30"]; bound:
+    {"Lambda": (5, 100)} or ["Lambda=5:100"] (per joint: "Lambda[1]"); choices: network widths
+    [16, 32, 64]. progress(evals, max_evals, best objective) after each evaluation (GIL held;
+    an exception in it stops the search after the evaluation in progress and is re-raised).
+    Bad options raise ValueError with the CLI's message. The GIL is released during the search.
+    """
+    if not isinstance(scenario, Scenario):
+        scenario = load_scenario(scenario, list(overrides))
+    opts = {
+        "evals": _count("evals", evals, 1, 100000000), "draws": _count("draws", draws, 1, 100000),
+        "holdout": _count("holdout", holdout, 0, 100000), "seed": _count("seed", seed, 0, 2**64 - 1),
+        "threads": _count("threads", threads, 0, 4096), "robust": robust, "objective": objective,
+        "global": global_algo, "local": local_algo,
+        "fix": _pairs("fix", fix, lambda k, x: f"{k}={x!r}"),
+        "bound": _pairs("bound", bound, lambda k, x: f"{k}={x[0]!r}:{x[1]!r}"),
+    }
+    for k, v in (("time", time), ("settle", settle), ("weight_rms", weight_rms), ("weight_tv", weight_tv),
+                 ("global_fraction", global_fraction), ("margin", margin)):
+        if isinstance(v, bool) or not isinstance(v, (int, float)):
+            raise TypeError(f"{k}: expected a number, got {type(v).__name__}")
+        opts[k] = float(v)
+    if not 0 <= opts["time"] <= 1e9:
+        raise ValueError(f"time: found {time!r}, allowed 0..1e9 s")
+    for k, v in (("robust", robust), ("objective", objective), ("global", global_algo), ("local", local_algo)):
+        if not isinstance(v, str):
+            raise TypeError(f"{k}: expected a string, got {type(v).__name__}")
+    if controller is not None:
+        opts["controller"] = str(controller)
+    ch = list(choices)
+    if ch:
+        opts["choices"] = ["count=" + ",".join(str(int(c)) if float(c).is_integer() else repr(c) for c in ch)]
+    return TuneResult(_snarc._tune(scenario, opts, progress))

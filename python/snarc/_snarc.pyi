@@ -135,4 +135,15 @@ def _load_scenario(source: str, overrides: Sequence[str] = ...) -> Scenario: ...
 def _simulate(scenario: Scenario, controller: Union[None, str, int] = None, record_series: bool = True,
               progress: Optional[Callable[[float], None]] = None) -> _Simulation: ...
 def _montecarlo(scenario: Scenario, runs: int, seed: int = 1, threads: int = 0,
-                progress: Optional[Callable[[int, int], None]] = None) -> Tuple[str, str, str, dict[str, Any]]: ...
+                progress: Optional[Callable[[int, int], None]] = None) -> Tuple[str, str, str, int]:
+    """(montecarlo.json, montecarlo.md, montecarlo.csv, draws with a failed run)."""
+def _sweep(source: str, overrides: Sequence[str], grids: Sequence[str], draws: int = 0, seed: int = 1,
+           threads: int = 0, force: bool = False,
+           progress: Optional[Callable[[int, int], None]] = None) -> Tuple[str, str, str, int, Scenario]:
+    """(sweep.json, sweep.md, sweep.csv, failed runs, base scenario)."""
+def _tune(scenario: Scenario, options: dict[str, Any],
+          progress: Optional[Callable[[int, int, float], None]] = None) -> dict[str, Any]:
+    """options: the CLI's flags by name (evals, draws, holdout, time, robust, objective, global,
+    local, fix/bound/choices as the CLI's strings, ...). Keys: json, table, history_csv, tuned,
+    controller, names, values (evals, variables), objective, best_objective, rejected (evals,),
+    stage, best, stop_reason."""

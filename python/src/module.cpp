@@ -1,11 +1,14 @@
 // snarc._snarc: the Python face of the library. Controller (the core, any compiled size),
-// Scenario (snarc::io), simulate / montecarlo (snarc::sim, the functions the CLI calls, GIL
-// released), Plant (the simulator's plant, stepped from Python), report texts (snarc::report).
+// Scenario (snarc::io), simulate / montecarlo / sweep / tune (the library functions the CLI
+// calls, GIL released), Plant (the simulator's plant, stepped from Python), report texts (snarc::report).
 #include <pybind11/functional.h>
 #include <pybind11/stl.h>
 
+#include <atomic>
 #include <cstring>
+#include <exception>
 #include <memory>
+#include <thread>
 #include <string>
 #include <vector>
 
@@ -15,11 +18,16 @@
 #include "snarc/io/scenario_io.hpp"
 #include "snarc/report/montecarlo_report.hpp"
 #include "snarc/report/report.hpp"
+#include "snarc/report/sweep_report.hpp"
+#include "snarc/report/tune_report.hpp"
 #include "snarc/sim/montecarlo.hpp"
 #include "snarc/studies/montecarlo.hpp"
 #include "snarc/studies/records.hpp"
 #include "snarc/studies/runner.hpp"
+#include "snarc/studies/sweep.hpp"
 #include "snarc/sim/simulator.hpp"
+#include "snarc/tune/tune.hpp"
+#include "tune_options.hpp"
 
 namespace snarc::py {
 namespace {
@@ -295,6 +303,56 @@ alpha (K,) (NaN for baselines); p, p_d (K, 2) m (planar arms; else (0, 2)).)doc"
       .def_property_readonly("scenario", [](const Simulation& s) { return s.scenario; });
 }
 
+// A Python progress callback called from C++ work that runs with the GIL released: each call
+// re-acquires the GIL. An exception it raises (or a KeyboardInterrupt: pending signals are
+// checked at every call, with or without a callback) sets the stop flag the work polls, and
+// rethrow() raises it once the work has returned. The work's threads are joined in between,
+// so nothing unwinds through them.
+class Callback {
+ public:
+  explicit Callback(pyb::object f) : f_(std::move(f)) {}
+  template <class... A>
+  void operator()(A... a) {
+    if (stop_.load()) return;
+    pyb::gil_scoped_acquire g;
+    try {
+      if (PyErr_CheckSignals() != 0) throw pyb::error_already_set();
+      if (!f_.is_none()) f_(a...);
+    } catch (...) {
+      err_ = std::current_exception();
+      stop_.store(true);
+    }
+  }
+  const std::atomic<bool>* stop_flag() const { return &stop_; }
+  /// With the GIL held.
+  void rethrow() const {
+    if (err_) std::rethrow_exception(err_);
+  }
+
+ private:
+  pyb::object f_;
+  std::atomic<bool> stop_{false};
+  std::exception_ptr err_;
+};
+
+// Runs a study on `threads` threads with the GIL released; progress(done, total).
+studies::StudyOutcome run_study(const char* verb, const studies::StudyPlan& plan, unsigned threads,
+                                const pyb::object& progress, studies::Sink& sink) {
+  Callback cb(progress);
+  studies::StudyOptions opt;
+  opt.threads = threads;
+  opt.stop = cb.stop_flag();
+  opt.progress = [&cb](const studies::Progress& p) { cb(p.done, p.total); };
+  studies::StudyOutcome r;
+  {
+    pyb::gil_scoped_release release;
+    r = studies::run(plan, opt, sink);
+  }
+  cb.rethrow();
+  if (!r.complete) throw std::runtime_error(std::string(verb) + ": the study stopped before every item was folded");
+  return r;
+}
+
 void bind_scenario_fns(pyb::module_& m) {
   pyb::class_<sim::Scenario>(m, "Scenario", R"doc(
 A validated scenario (snarc::io): every default filled in. show() is the YAML `snarc show` prints;
@@ -373,23 +431,121 @@ to_dict() the same as a dict.)doc")
                                                 rec[L.at(c) + 2]);
           csv += line;
         });
-        studies::StudyOptions opt;
-        opt.threads = threads;
-        if (!progress.is_none())
-          opt.progress = [progress](const studies::Progress& p) {
-            pyb::gil_scoped_acquire g;
-            progress(p.done, p.total);
-          };
-        sim::MonteCarloResult res;
-        {
-          pyb::gil_scoped_release release;
-          const studies::StudyOutcome r = studies::run(plan, opt, sink);
-          if (!r.complete) throw std::runtime_error("montecarlo: the study stopped before every draw was folded");
-          res = sink.result();
-        }
-        return pyb::make_tuple(report::montecarlo_json(s, res, seed), report::montecarlo_table(s, res, seed), csv);
+        const studies::StudyOutcome r = run_study("montecarlo", plan, threads, progress, sink);
+        const sim::MonteCarloResult res = sink.result();
+        return pyb::make_tuple(report::montecarlo_json(s, res, seed), report::montecarlo_table(s, res, seed), csv,
+                               r.failed);
       },
       arg("scenario"), arg("runs"), arg("seed") = 1, arg("threads") = 0, arg("progress") = pyb::none());
+
+  // snarc sweep's library calls (apps/snarc/cmd_sweep.cpp): every cell is the source loaded
+  // with the overrides and the cell's grid values, as on the command line.
+  m.def(
+      "_sweep",
+      [](const std::string& source, const std::vector<std::string>& sets, const std::vector<std::string>& grids,
+         std::size_t draws, std::uint64_t seed, unsigned threads, bool force, const pyb::object& progress) {
+        studies::SweepSpec spec;
+        for (const std::string& g : grids) spec.axes.push_back(studies::parse_grid(g));
+        spec.draws = draws;
+        spec.seed = seed;
+        spec.force = force;
+        const studies::ScenarioMaker make = [source, sets](const std::vector<std::string>& extra) {
+          std::vector<std::string> all = sets;
+          all.insert(all.end(), extra.begin(), extra.end());
+          return load(source, all);
+        };
+        sim::Scenario base;
+        studies::StudyPlan plan;
+        {
+          // Every grid value is loaded once before any run: long for big grids.
+          pyb::gil_scoped_release release;
+          base = studies::validate_sweep(spec, make);
+          if (std::string e = sim::check_scenario(base); !e.empty()) throw std::invalid_argument(e);
+          plan = studies::sweep_plan(spec, make, base, io::dump_scenario(base));
+        }
+        studies::SweepSink sink(spec, make, base);
+        const studies::StudyOutcome r = run_study("sweep", plan, threads, progress, sink);
+        const sim::SweepResult& res = sink.result();
+        return pyb::make_tuple(report::sweep_json(base, res), report::sweep_table(base, res),
+                               report::sweep_csv(base, res), r.failed, base);
+      },
+      arg("source"), arg("overrides"), arg("grids"), arg("draws") = 0, arg("seed") = 1, arg("threads") = 0,
+      arg("force") = false, arg("progress") = pyb::none());
+
+  // snarc tune's library call (apps/snarc/cmd_tune.cpp) with the options as the CLI's text.
+  m.def(
+      "_tune",
+      [](const sim::Scenario& s, const pyb::dict& kw, const pyb::object& progress) {
+        app::TuneCli c;
+        const auto text = [&kw](const char* k, std::string& v) {
+          if (kw.contains(k)) v = kw[k].cast<std::string>();
+        };
+        const auto list = [&kw](const char* k, std::vector<std::string>& v) {
+          if (kw.contains(k)) v = kw[k].cast<std::vector<std::string>>();
+        };
+        text("controller", c.base.controller);
+        text("robust", c.robust);
+        text("objective", c.objective);
+        text("global", c.global);
+        text("local", c.local);
+        list("fix", c.fixes);
+        list("bound", c.bounds);
+        list("choices", c.choices);
+        if (kw.contains("evals")) c.evals = kw["evals"].cast<std::size_t>();
+        if (kw.contains("draws")) c.draws = kw["draws"].cast<std::size_t>();
+        if (kw.contains("holdout")) c.holdout = kw["holdout"].cast<std::size_t>();
+        if (kw.contains("seed")) c.seed = kw["seed"].cast<std::uint64_t>();
+        if (kw.contains("threads")) c.threads = kw["threads"].cast<int>();
+        const std::pair<const char*, double*> numbers[] = {
+            {"time", &c.time_s},        {"weight_rms", &c.weight_rms}, {"weight_tv", &c.weight_tv},
+            {"settle", &c.settle},      {"margin", &c.margin},         {"global_fraction", &c.global_fraction}};
+        for (const auto& [k, v] : numbers)
+          if (kw.contains(k)) *v = kw[k].cast<double>();
+        tune::TuneOptions opt = app::to_options(c);
+        if (std::string e = opt.validate(); !e.empty()) throw std::invalid_argument(e);
+        const std::string input_yaml = io::dump_scenario(s);
+        const std::string fingerprint = app::tune_fingerprint(opt, input_yaml);
+        Callback cb(progress);
+        opt.stop = cb.stop_flag();
+        opt.progress = [&cb](const tune::Progress& p) { cb(p.evals, p.max_evals, p.best); };
+        tune::TuneResult r;
+        {
+          pyb::gil_scoped_release release;
+          r = tune::tune(s, opt);
+        }
+        cb.rethrow();
+        const unsigned threads = opt.threads == 0 ? std::max(1u, std::thread::hardware_concurrency()) : opt.threads;
+        const std::size_t n = r.history.size(), nv = r.space.size();
+        const auto sn = static_cast<pyb::ssize_t>(n);
+        pyb::array_t<double> values({sn, static_cast<pyb::ssize_t>(nv)}), objective(sn), best_at(sn);
+        pyb::array_t<bool> rejected(sn);
+        std::vector<std::string> names, stages;
+        for (const auto& v : r.space) names.push_back(v.name);
+        for (std::size_t i = 0; i < n; ++i) {
+          const tune::Evaluation& e = r.history[i];
+          for (std::size_t k = 0; k < nv; ++k) values.mutable_at(i, k) = k < e.values.size() ? e.values[k] : 0.0;
+          objective.mutable_at(i) = e.objective;
+          best_at.mutable_at(i) = i < r.best_objective_at.size() ? r.best_objective_at[i] : e.objective;
+          rejected.mutable_at(i) = e.rejected;
+          stages.push_back(e.stage);
+        }
+        pyb::dict out;
+        out["json"] = report::tune_json(r, opt, fingerprint, threads);
+        out["table"] = report::tune_table(r.tuned, r);
+        out["history_csv"] = tune::history_csv(r, fingerprint);
+        out["tuned"] = r.tuned;
+        out["controller"] = r.controller;
+        out["names"] = names;
+        out["values"] = values;
+        out["objective"] = objective;
+        out["best_objective"] = best_at;
+        out["rejected"] = rejected;
+        out["stage"] = stages;
+        out["best"] = r.best;
+        out["stop_reason"] = r.stop_reason;
+        return out;
+      },
+      arg("scenario"), arg("options"), arg("progress") = pyb::none());
 
   pyb::class_<AnyPlant>(m, "Plant", R"doc(
 The scenario's simulated plant, built by the simulator's own code (analytic arm, or MuJoCo),

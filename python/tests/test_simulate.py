@@ -134,7 +134,7 @@ def test_unknown_controller_same_message_as_cli(cli):
 def test_montecarlo_equals_cli(cli, tmp_path):
     sets = ["timing.duration=3", "timing.final_window=1", "uncertainty.mass=0.2"]
     s = snarc.load_scenario("builtin:paper_scara", sets)
-    p = subprocess.run([cli, "montecarlo", "builtin:paper_scara", "--runs", "3", "--seed", "5", "--threads", "2", "--allow-divergence",
+    p = subprocess.run([cli, "montecarlo", "builtin:paper_scara", "--runs", "3", "--seed", "5", "--threads", "2",
                         *sets_args(sets), "-o", str(tmp_path / "mc")], capture_output=True, text=True)
     assert p.returncode == 0, p.stderr
     calls = []
