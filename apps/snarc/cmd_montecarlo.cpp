@@ -11,7 +11,6 @@
 #include <vector>
 
 #include "commands.hpp"
-#include "guard.hpp"
 #include "output_dir.hpp"
 #include "study_cli.hpp"
 #include "snarc/io/scenario_io.hpp"
@@ -53,15 +52,8 @@ int cmd_montecarlo(const Options& o) {
     csv->write(line);
   });
 
-  studies::StudyOptions opt;
-  opt.threads = static_cast<unsigned>(o.threads);
-  opt.checkpoint = folders.checkpoint;
-  opt.resume = folders.resume;
-  opt.stop = install_stop_handler();
-  set_progress(opt, "montecarlo", "runs");
-  const studies::StudyOutcome r = studies::run(plan, opt, sink);
+  const studies::StudyOutcome r = run_study("montecarlo", plan, folders, o.threads, sink);
   if (!r.root) return kOk;
-  print_summary("montecarlo", "runs", r, static_cast<unsigned>(o.threads));
   if (!r.complete) return report_interrupted("montecarlo", folders, r);
 
   const sim::MonteCarloResult res = sink.result();
@@ -78,14 +70,15 @@ int cmd_montecarlo(const Options& o) {
     remove_partial(folders);
   }
 
-  // A diverged or non-finite run fails the study unless the caller accepts it.
+  // A diverged, non-finite or untrustworthy run fails the study unless the caller accepts it.
   std::size_t failed = 0;
   for (const auto& c : res.controllers) {
-    const std::size_t n = c.diverged + c.nonfinite + c.unbuildable;
+    const std::size_t n = c.diverged + c.nonfinite + c.unbuildable + c.verdict_failed;
     failed += n;
     if (n > 0)
       std::cerr << (o.allow_divergence ? "note" : "error") << ": controller " << c.name << ": " << c.diverged << " of "
-                << c.runs << " runs diverged, " << c.nonfinite << " non-finite, " << c.unbuildable << " unbuildable\n";
+                << c.runs << " runs diverged, " << c.nonfinite << " non-finite, " << c.unbuildable << " unbuildable, "
+                << c.verdict_failed << " completed with a failing verdict\n";
   }
   if (failed > 0 && !o.allow_divergence) {
     std::cerr << "error: " << r.failed << " of " << r.total

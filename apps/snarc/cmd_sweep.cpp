@@ -45,15 +45,8 @@ int cmd_sweep(const Options& o) {
   const std::string yaml = io::dump_scenario(base);
   const studies::StudyPlan plan = studies::sweep_plan(spec, make, base, yaml);
   studies::SweepSink sink(spec, make, base);
-  studies::StudyOptions opt;
-  opt.threads = static_cast<unsigned>(o.threads);
-  opt.checkpoint = folders.checkpoint;
-  opt.resume = folders.resume;
-  opt.stop = install_stop_handler();
-  set_progress(opt, "sweep", "runs");
-  const studies::StudyOutcome r = studies::run(plan, opt, sink);
+  const studies::StudyOutcome r = run_study("sweep", plan, folders, o.threads, sink);
   if (!r.root) return kOk;
-  print_summary("sweep", "runs", r, static_cast<unsigned>(o.threads));
   if (!r.complete) return report_interrupted("sweep", folders, r);
 
   const sim::SweepResult& res = sink.result();
@@ -73,13 +66,16 @@ int cmd_sweep(const Options& o) {
     remove_partial(folders);
   }
 
-  std::size_t failed_cells = 0;
-  for (const sim::SweepRow& row : res.rows)
+  std::size_t failed_cells = 0, verdicts = 0;
+  for (const sim::SweepRow& row : res.rows) {
     failed_cells += row.controller == 0 && !row.note.empty() ? 1 : 0;
+    verdicts += row.stats.verdict_failed;
+  }
   if (r.failed > 0) {
     std::cerr << (o.allow_divergence ? "note: " : "error: ") << r.failed << " of " << r.total
-              << " runs had a diverged, non-finite or unbuildable controller (" << failed_cells
-              << " cells could not be built)" << (o.allow_divergence ? "\n" : "; exit 3 (--allow-divergence accepts them)\n");
+              << " runs had a diverged, non-finite, unbuildable or failing-verdict controller (" << failed_cells
+              << " cells could not be built; " << verdicts << " controller runs completed with a failing verdict)"
+              << (o.allow_divergence ? "\n" : "; exit 3 (--allow-divergence accepts them)\n");
     if (!o.allow_divergence) return kDiverged;
   }
   return kOk;

@@ -9,7 +9,6 @@
 #include <unistd.h>
 
 #include <atomic>
-#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -21,6 +20,7 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "guard.hpp"
 #include "output_dir.hpp"
 #include "snarc/io/scenario_io.hpp"
 #include "snarc/report/report.hpp"
@@ -31,13 +31,6 @@
 namespace snarc::app {
 
 namespace {
-
-std::atomic<bool> g_stop{false};
-
-extern "C" void on_sigint(int) {
-  g_stop.store(true);
-  std::signal(SIGINT, SIG_DFL);  // a second Ctrl-C ends the process at once
-}
 
 [[noreturn]] void bad(const std::string& msg) { throw std::invalid_argument(msg); }
 
@@ -60,13 +53,9 @@ std::string mrad(const std::vector<double>& v) {
 }
 
 int run_tune(const TuneCli& c) {
-  // Ctrl-C: stop after the evaluation in progress; the best so far is kept and written.
-  g_stop = false;
-  auto old = std::signal(SIGINT, on_sigint);
-  struct Restore {
-    void (*h)(int);
-    ~Restore() { std::signal(SIGINT, h); }
-  } restore{old};
+  // Ctrl-C / SIGTERM: stop after the evaluation in progress; the best so far is kept and
+  // written (guard.hpp; a second signal ends the process at once).
+  const SignalDefer defer(SecondSignal::Exit);
   const bool resuming = !c.resume.empty();
   if (resuming && (!c.base.scenario.empty() || !c.base.sets.empty()))
     bad("--resume " + c.resume + ": the scenario comes from " + c.resume + "/scenario.yaml; give no SCENARIO or --set");
@@ -87,7 +76,7 @@ int run_tune(const TuneCli& c) {
   if (resuming) opt.replay = tune::parse_history_csv(slurp(c.resume + "/history.csv"), fingerprint, s.joints());
   OutputDir::check_target(out_dir);
 
-  opt.stop = &g_stop;
+  opt.stop = &stop_flag();
   const bool tty = isatty(2) != 0;
   if (tty)
     opt.progress = [](const tune::Progress& p) {
@@ -136,7 +125,7 @@ int run_tune(const TuneCli& c) {
   if (r.stopped) {
     std::cerr << "interrupted: the best so far is written; continue with: snarc tune --resume " << out_dir
               << " (same options)\n";
-    return kInterrupted;
+    return stop_exit_code();
   }
   return kOk;
 }

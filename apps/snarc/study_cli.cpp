@@ -4,12 +4,12 @@
 #include <unistd.h>
 
 #include <cerrno>
-#include <csignal>
 #include <cstring>
 #include <filesystem>
 #include <stdexcept>
 #include <system_error>
 
+#include "guard.hpp"
 #include "output_dir.hpp"
 #include "snarc/studies/mpi.hpp"
 
@@ -18,17 +18,6 @@ namespace snarc::app {
 namespace fs = std::filesystem;
 
 namespace {
-
-std::atomic<bool> g_stop{false};
-
-extern "C" void on_stop_signal(int sig) {
-  if (g_stop.load()) {
-    std::signal(sig, SIG_DFL);
-    std::raise(sig);
-    return;
-  }
-  g_stop.store(true);
-}
 
 std::string clean(std::string d) {
   while (d.size() > 1 && d.back() == '/') d.pop_back();
@@ -71,11 +60,7 @@ StudyFolders study_folders(const std::string& out_dir, const std::string& resume
   return f;
 }
 
-const std::atomic<bool>* install_stop_handler() {
-  std::signal(SIGINT, on_stop_signal);
-  std::signal(SIGTERM, on_stop_signal);
-  return &g_stop;
-}
+namespace {
 
 void set_progress(studies::StudyOptions& opt, const std::string& verb, const std::string& unit) {
   if (isatty(2) == 0 || !studies::mpi::is_root()) return;
@@ -97,6 +82,31 @@ void print_summary(const std::string& verb, const std::string& unit, const studi
                r.resumed > 0 ? (", " + std::to_string(r.resumed) + " from the checkpoint").c_str() : "", r.failed);
 }
 
+}  // namespace
+
+studies::StudyOutcome run_study(const std::string& verb, const studies::StudyPlan& plan, const StudyFolders& f,
+                                int threads, studies::Sink& sink) {
+  studies::StudyOptions opt;
+  opt.threads = static_cast<unsigned>(threads);
+  opt.checkpoint = f.checkpoint;
+  opt.resume = f.resume;
+  opt.stop = &stop_flag();
+  set_progress(opt, verb, "runs");
+  // While the study runs, what a second signal keeps is the checkpoint.
+  const std::string note = interrupt_note();
+  if (!f.out.empty())
+    set_interrupt_note("the runs folded so far are kept in " + f.checkpoint +
+                       "; continue with the same command and --resume " + f.out);
+  studies::StudyOutcome r;
+  {
+    const SignalDefer defer(SecondSignal::Exit);
+    r = studies::run(plan, opt, sink);
+  }
+  set_interrupt_note(note);
+  if (r.root) print_summary(verb, "runs", r, static_cast<unsigned>(threads));
+  return r;
+}
+
 int report_interrupted(const std::string& verb, const StudyFolders& f, const studies::StudyOutcome& r) {
   if (f.out.empty()) {
     std::fprintf(stderr, "%s: interrupted after %zu of %zu items (no -o: nothing kept)\n", verb.c_str(), r.done, r.total);
@@ -106,7 +116,7 @@ int report_interrupted(const std::string& verb, const StudyFolders& f, const stu
                  "continue with the same command and --resume %s (instead of -o)\n",
                  verb.c_str(), r.done, r.total, f.checkpoint.c_str(), f.out.c_str());
   }
-  return 130;
+  return stop_exit_code();
 }
 
 void remove_partial(const StudyFolders& f) {

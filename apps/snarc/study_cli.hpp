@@ -3,7 +3,6 @@
 // the final summary line and the exit code for failed runs.
 #pragma once
 
-#include <atomic>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -24,16 +23,15 @@ struct StudyFolders {
 StudyFolders study_folders(const std::string& out_dir, const std::string& resume_dir,
                            const std::vector<std::string>& names);
 
-/// Installs SIGINT / SIGTERM handlers that set the returned flag (a second signal kills).
-const std::atomic<bool>* install_stop_handler();
+/// Runs the study on `threads` threads (0 = all cores) with the folders' checkpoint, as
+/// montecarlo and sweep do: SIGINT/SIGTERM stop it at an item boundary (guard.hpp; a second
+/// one exits at once, saying where the folded items are kept), progress on a terminal stderr
+/// (done/total, rate, ETA, failed), and on the root the one summary line.
+studies::StudyOutcome run_study(const std::string& verb, const studies::StudyPlan& plan, const StudyFolders& f,
+                                int threads, studies::Sink& sink);
 
-/// Progress on a terminal stderr (done/total, rate, ETA, failed), nothing otherwise.
-void set_progress(studies::StudyOptions& opt, const std::string& verb, const std::string& unit);
-
-/// Clears the progress line (terminal only) and prints the one summary line to stderr.
-void print_summary(const std::string& verb, const std::string& unit, const studies::StudyOutcome& r, unsigned threads);
-
-/// After a stop: message naming the checkpoint and the resume command; the exit code (130).
+/// After a stop: message naming the checkpoint and the resume command; the exit code (130
+/// after SIGINT, 143 after SIGTERM).
 int report_interrupted(const std::string& verb, const StudyFolders& f, const studies::StudyOutcome& r);
 
 /// Removes the checkpoint and the working folder once the output is committed.

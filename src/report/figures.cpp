@@ -19,18 +19,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Does this gnuplot have the cairo PNG terminal? (Else the libgd "png" one is used.)
-bool has_pngcairo(const std::string& gnuplot, const std::string& dir) {
-  const std::string probe = (fs::path(dir) / (".snarc_gnuplot_probe." + std::to_string(::getpid()))).string();
-  detail::FigureJob job;
-  job.script = "set terminal pngcairo size 8,8\nset output '" + probe + ".png'\nplot 0 notitle\nunset output\n";
-  job.final_paths = {probe + ".png"};
-  job.tmp_paths = {probe + ".png"};
-  const bool ok = detail::run_gnuplot(gnuplot, dir, job).empty();
-  std::error_code ec;
-  fs::remove(probe + ".png", ec);
-  return ok;
-}
 
 // Draw one figure into <dir>/<stem>.png and .svg; appends the files or the failure.
 void draw(const std::string& gnuplot, bool cairo, const std::string& dir, const std::string& stem,
@@ -69,7 +57,7 @@ FigureResult make_figures(const std::string& dir, const sim::Scenario& s, const 
     result.message = "figures skipped: output folder '" + dir + "' does not exist";
     return result;
   }
-  const bool cairo = has_pngcairo(gnuplot, dir);
+  const bool cairo = detail::has_pngcairo(gnuplot, dir);
   result.made = true;
   std::vector<const sim::RunResult*> drawable;
   std::set<std::string> stems;

@@ -66,4 +66,27 @@ double u_limit(const sim::Scenario& s, std::size_t j) {
   return s.plant.motors_enabled ? js.motor.u_max : js.torque_limit;
 }
 
+std::string csv_text(const std::string& t) {
+  if (t.find_first_of(",\"\n\r") == std::string::npos) return t;
+  std::string out = "\"";
+  for (char c : t) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + "\"";
+}
+
+void write_stat(JsonWriter& w, const sim::Stat& s) {
+  w.begin_object();
+  w.member("mean", s.mean);
+  w.member("std", s.std);
+  w.member("median", s.median);
+  w.member("p95", s.p95);
+  w.member("worst", s.worst);
+  w.end_object();
+}
+
+std::string cell_text(std::string t) {
+  for (char& c : t)
+    if (c == '|' || c == '\n' || c == '\r') c = ' ';
+  return t;
+}
+
 }  // namespace snarc::report::detail

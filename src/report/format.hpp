@@ -4,6 +4,8 @@
 #include <string>
 #include <string_view>
 
+#include "json_writer.hpp"
+#include "snarc/sim/montecarlo.hpp"
 #include "snarc/sim/scenario.hpp"
 
 namespace snarc::report::detail {
@@ -16,6 +18,15 @@ std::string json_number(double v);
 
 /// CSV field: shortest round-trip text, "" for NaN, "inf" / "-inf" for infinities.
 std::string csv_number(double v);
+
+/// A CSV text field: quoted (with doubled quotes) when it holds a comma, quote or line break.
+std::string csv_text(const std::string& t);
+
+/// A summary as {"mean", "std", "median", "p95", "worst"} (NaN as null).
+void write_stat(JsonWriter& w, const sim::Stat& s);
+
+/// A Markdown table cell: '|' and line breaks become spaces.
+std::string cell_text(std::string t);
 
 /// Human-readable: `digits` significant digits in fixed notation (exponent only when tiny or
 /// huge), "n/a" for NaN, "inf" / "-inf" for infinities.

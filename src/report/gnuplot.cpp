@@ -269,4 +269,16 @@ std::string run_gnuplot(const std::string& gnuplot, const std::string& dir, cons
   return message;
 }
 
+bool has_pngcairo(const std::string& gnuplot, const std::string& dir) {
+  const std::string probe = (fs::path(dir) / (".snarc_gnuplot_probe." + std::to_string(::getpid()))).string();
+  FigureJob job;
+  job.script = "set terminal pngcairo size 8,8\nset output '" + probe + ".png'\nplot 0 notitle\nunset output\n";
+  job.final_paths = {probe + ".png"};
+  job.tmp_paths = {probe + ".png"};
+  const bool ok = run_gnuplot(gnuplot, dir, job).empty();
+  std::error_code ec;
+  fs::remove(probe + ".png", ec);
+  return ok;
+}
+
 }  // namespace snarc::report::detail

@@ -80,4 +80,8 @@ struct FigureJob {
 /// message with the end of gnuplot's output. Temporaries are removed either way.
 std::string run_gnuplot(const std::string& gnuplot, const std::string& dir, const FigureJob& job);
 
+/// Does this gnuplot have the cairo PNG terminal? (Else the libgd "png" one is used.) Probes
+/// with an 8x8 image in dir, removed afterwards.
+bool has_pngcairo(const std::string& gnuplot, const std::string& dir);
+
 }  // namespace snarc::report::detail

@@ -14,12 +14,7 @@ namespace {
 
 using Cell = std::function<std::string(const sim::RunResult&, std::size_t joint)>;
 
-// Markdown table cells must not contain '|' or line breaks.
-std::string cell_text(std::string t) {
-  for (char& c : t)
-    if (c == '|' || c == '\n' || c == '\r') c = ' ';
-  return t;
-}
+using detail::cell_text;
 
 // A Markdown table row from its cells.
 std::string row(const std::vector<std::string>& cells) {

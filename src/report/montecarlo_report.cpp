@@ -29,16 +29,6 @@ std::string type_of(const sim::MonteCarloResult& r, std::size_t c) {
   return c < r.types.size() ? r.types[c] : std::string();
 }
 
-// {"mean", "std", "median", "p95", "worst"}.
-void write_stat(detail::JsonWriter& w, const sim::Stat& s) {
-  w.begin_object();
-  w.member("mean", s.mean);
-  w.member("std", s.std);
-  w.member("median", s.median);
-  w.member("p95", s.p95);
-  w.member("worst", s.worst);
-  w.end_object();
-}
 
 // The uncertainty ranges the runs were drawn from.
 void write_uncertainty(detail::JsonWriter& w, const sim::UncertaintySpec& u) {
@@ -63,6 +53,7 @@ void write_controller(detail::JsonWriter& w, const sim::ControllerStats& cs, con
   w.member("diverged", static_cast<std::uint64_t>(cs.diverged));
   w.member("nonfinite", static_cast<std::uint64_t>(cs.nonfinite));
   w.member("unbuildable", static_cast<std::uint64_t>(cs.unbuildable));
+  w.member("verdict_failed", static_cast<std::uint64_t>(cs.verdict_failed));
   w.key("joints");
   w.begin_array();
   for (const sim::JointStats& j : cs.joints) {
@@ -77,20 +68,9 @@ void write_controller(detail::JsonWriter& w, const sim::ControllerStats& cs, con
   w.end_object();
 }
 
-// A CSV text field: quoted (with doubled quotes) when it holds a comma, quote or line break.
-std::string csv_text(const std::string& t) {
-  if (t.find_first_of(",\"\n\r") == std::string::npos) return t;
-  std::string out = "\"";
-  for (char c : t) out += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return out + "\"";
-}
-
-// Markdown table cells must not contain '|' or line breaks.
-std::string cell_text(std::string t) {
-  for (char& c : t)
-    if (c == '|' || c == '\n' || c == '\r') c = ' ';
-  return t;
-}
+using detail::csv_text;
+using detail::cell_text;
+using detail::write_stat;
 
 // A Markdown table row from its cells.
 std::string row(const std::vector<std::string>& cells) {
@@ -175,12 +155,13 @@ std::string montecarlo_table(const sim::Scenario& s, const sim::MonteCarloResult
       }
   // Per controller: how many runs reached the actuator limit, how many stopped early.
   out.push_back('\n');
-  out += row({"controller", "type", "runs", "at limit", "diverged", "non-finite", "unbuildable"});
-  out += row({"---", "---", "---:", "---:", "---:", "---:", "---:"});
+  out += row({"controller", "type", "runs", "at limit", "diverged", "non-finite", "unbuildable", "failed verdict"});
+  out += row({"---", "---", "---:", "---:", "---:", "---:", "---:", "---:"});
   for (std::size_t c = 0; c < r.controllers.size(); ++c) {
     const sim::ControllerStats& cs = r.controllers[c];
     out += row({cell_text(cs.name), cell_text(type_of(r, c)), std::to_string(cs.runs), std::to_string(cs.runs_at_limit),
-                std::to_string(cs.diverged), std::to_string(cs.nonfinite), std::to_string(cs.unbuildable)});
+                std::to_string(cs.diverged), std::to_string(cs.nonfinite), std::to_string(cs.unbuildable),
+                std::to_string(cs.verdict_failed)});
   }
   return out;
 }

@@ -38,11 +38,7 @@ std::string shorten(const std::string& t, std::size_t w) {
   return out + "…";
 }
 
-std::string cell_text(std::string t) {
-  for (char& c : t)
-    if (c == '|' || c == '\n' || c == '\r') c = ' ';
-  return t;
-}
+using detail::cell_text;
 
 // A padded Markdown table. `flex` columns are shortened (widest first, never below 6) until
 // every line fits `width`; `right` columns are right-aligned.

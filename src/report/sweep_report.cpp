@@ -21,44 +21,15 @@ using StatMember = sim::Stat sim::JointStats::*;
 const StatMember kMembers[] = {&sim::JointStats::rms_e, &sim::JointStats::rms_u, &sim::JointStats::e_M,
                                &sim::JointStats::e_f, &sim::JointStats::u_peak};
 
-std::string csv_text(const std::string& t) {
-  if (t.find_first_of(",\"\n\r") == std::string::npos) return t;
-  std::string out = "\"";
-  for (char c : t) out += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return out + "\"";
-}
-
-std::string cell_text(std::string t) {
-  for (char& c : t)
-    if (c == '|' || c == '\n' || c == '\r') c = ' ';
-  return t;
-}
+using detail::csv_text;
+using detail::cell_text;
+using detail::write_stat;
 
 std::string type_of(const sim::SweepResult& r, std::size_t c) { return c < r.types.size() ? r.types[c] : ""; }
 
 std::size_t joints_of(const sim::SweepResult& r) { return r.rows.empty() ? 0 : r.rows.front().stats.joints.size(); }
 
-void write_stat(detail::JsonWriter& w, const sim::Stat& s) {
-  w.begin_object();
-  w.member("mean", s.mean);
-  w.member("std", s.std);
-  w.member("median", s.median);
-  w.member("p95", s.p95);
-  w.member("worst", s.worst);
-  w.end_object();
-}
 
-bool has_pngcairo(const std::string& gnuplot, const std::string& dir) {
-  const std::string probe = (fs::path(dir) / (".snarc_gnuplot_probe." + std::to_string(::getpid()))).string();
-  detail::FigureJob job;
-  job.script = "set terminal pngcairo size 8,8\nset output '" + probe + ".png'\nplot 0 notitle\nunset output\n";
-  job.final_paths = {probe + ".png"};
-  job.tmp_paths = {probe + ".png"};
-  const bool ok = detail::run_gnuplot(gnuplot, dir, job).empty();
-  std::error_code ec;
-  fs::remove(probe + ".png", ec);
-  return ok;
-}
 
 }  // namespace
 
@@ -77,7 +48,7 @@ std::string sweep_csv(const sim::Scenario& base, const sim::SweepResult& r) {
     out += ',';
     out += csv_text(a.path);
   }
-  out += ",controller,type,runs,diverged,nonfinite,unbuildable,at_limit";
+  out += ",controller,type,runs,diverged,nonfinite,unbuildable,verdict_failed,at_limit";
   for (std::size_t j = 0; j < nj; ++j)
     for (std::size_t f = 0; f < 5; ++f) {
       const std::string unit = f == 1 || f == 4 ? u : "rad";
@@ -104,6 +75,7 @@ std::string sweep_csv(const sim::Scenario& base, const sim::SweepResult& r) {
     out += ',';
     out += csv_text(cs.name) + "," + type_of(r, row.controller) + "," + std::to_string(cs.runs) + "," +
            std::to_string(cs.diverged) + "," + std::to_string(cs.nonfinite) + "," + std::to_string(cs.unbuildable) +
+           "," + std::to_string(cs.verdict_failed) +
            "," + std::to_string(cs.runs_at_limit);
     for (const sim::JointStats& js : cs.joints)
       for (StatMember m : kMembers) {
@@ -167,6 +139,7 @@ std::string sweep_json(const sim::Scenario& base, const sim::SweepResult& r) {
     w.member("diverged", static_cast<std::uint64_t>(cs.diverged));
     w.member("nonfinite", static_cast<std::uint64_t>(cs.nonfinite));
     w.member("unbuildable", static_cast<std::uint64_t>(cs.unbuildable));
+    w.member("verdict_failed", static_cast<std::uint64_t>(cs.verdict_failed));
     w.member("runs_at_limit", static_cast<std::uint64_t>(cs.runs_at_limit));
     w.member("note", row.note);
     w.key("joints");
@@ -232,7 +205,7 @@ std::string sweep_table(const sim::Scenario& base, const sim::SweepResult& r) {
         out += detail::readable(k * (js.*kMembers[f]).mean) + " |";
       }
     const auto& cs = row.stats;
-    const std::size_t failed = cs.diverged + cs.nonfinite + cs.unbuildable;
+    const std::size_t failed = cs.diverged + cs.nonfinite + cs.unbuildable + cs.verdict_failed;
     out += ' ';
     out += std::to_string(failed) + (row.note.empty() ? "" : " (" + cell_text(row.note) + ")") + " |\n";
   }
@@ -298,7 +271,7 @@ FigureResult sweep_heatmaps(const std::string& dir, const sim::Scenario& base, c
   const bool err = f != 1 && f != 4;
   const double scale = err ? 1e3 : 1.0;
   const std::string unit = err ? "mrad" : detail::u_unit(base);
-  const bool cairo = has_pngcairo(gnuplot, dir);
+  const bool cairo = detail::has_pngcairo(gnuplot, dir);
   result.made = true;
   for (std::size_t c = 0; c < r.types.size(); ++c) {
     // Cells whose other axes are at index 0, as (x index, y index, value).

@@ -20,13 +20,7 @@ using detail::shortest;
 
 void stat(detail::JsonWriter& w, const char* k, const sim::Stat& s) {
   w.key(k);
-  w.begin_object();
-  w.member("mean", s.mean);
-  w.member("std", s.std);
-  w.member("median", s.median);
-  w.member("p95", s.p95);
-  w.member("worst", s.worst);
-  w.end_object();
+  detail::write_stat(w, s);
 }
 
 void draws(detail::JsonWriter& w, const char* k, const tune::DrawStats& d) {

@@ -42,7 +42,7 @@ StudyPlan montecarlo_plan(const sim::Scenario& nominal, std::size_t runs, std::u
 
 RunAggregate::RunAggregate(const RecordLayout& L)
     : L_(L), s_(L.controllers * L.joints * kJointFields), div_(L.controllers), nonfinite_(L.controllers),
-      unbuildable_(L.controllers), at_limit_(L.controllers) {}
+      unbuildable_(L.controllers), at_limit_(L.controllers), verdict_(L.controllers) {}
 
 void RunAggregate::reset() { *this = RunAggregate(L_); }
 
@@ -53,7 +53,9 @@ void RunAggregate::add(const double* rec) {
     const int st = status_of(L_, c, rec);
     div_[c] += st == kDiverged ? 1 : 0;
     unbuildable_[c] += st == kUnbuildable ? 1 : 0;
-    nonfinite_[c] += st != kUnbuildable && rec[L_.at(c) + 1] != 0.0 ? 1 : 0;
+    const int flags = st != kUnbuildable ? flags_of(L_, c, rec) : 0;
+    nonfinite_[c] += (flags & kNonFinite) != 0 ? 1 : 0;
+    verdict_[c] += (flags & kBadVerdict) != 0 ? 1 : 0;
     bool limit = false;
     for (std::size_t j = 0; j < L_.joints; ++j) {
       const double* q = rec + L_.joint_at(c, j);
@@ -79,6 +81,25 @@ sim::Stat RunAggregate::stat(const Summary& s) {
   return t;
 }
 
+sim::ControllerStats RunAggregate::controller_stats(std::size_t c, const std::string& name, bool& exact) const {
+  sim::ControllerStats cs;
+  cs.name = name;
+  cs.runs = runs_;
+  cs.runs_at_limit = at_limit_[c];
+  cs.diverged = div_[c];
+  cs.nonfinite = nonfinite_[c];
+  cs.unbuildable = unbuildable_[c];
+  cs.verdict_failed = verdict_[c];
+  for (std::size_t j = 0; j < L_.joints; ++j) {
+    const auto st = [&](std::size_t f) {
+      exact = exact && at(c, j, f).exact();
+      return stat(at(c, j, f));
+    };
+    cs.joints.push_back({st(kRmsE), st(kRmsU), st(kEM), st(kEF), st(kUPeakCmd)});
+  }
+  return cs;
+}
+
 MonteCarloSink::MonteCarloSink(const sim::Scenario& nominal, std::function<void(std::size_t, const double*)> row)
     : agg_(layout_of(nominal)), row_(std::move(row)) {
   for (const auto& c : nominal.controllers) {
@@ -97,23 +118,7 @@ sim::MonteCarloResult MonteCarloSink::result() const {
   r.runs = agg_.runs();
   r.types = types_;
   const RecordLayout& L = agg_.layout();
-  for (std::size_t c = 0; c < L.controllers; ++c) {
-    sim::ControllerStats cs;
-    cs.name = names_[c];
-    cs.runs = agg_.runs();
-    cs.runs_at_limit = agg_.at_limit(c);
-    cs.diverged = agg_.diverged(c);
-    cs.nonfinite = agg_.nonfinite(c);
-    cs.unbuildable = agg_.unbuildable(c);
-    for (std::size_t j = 0; j < L.joints; ++j) {
-      const auto st = [&](std::size_t f) {
-        r.exact_quantiles = r.exact_quantiles && agg_.at(c, j, f).exact();
-        return RunAggregate::stat(agg_.at(c, j, f));
-      };
-      cs.joints.push_back({st(kRmsE), st(kRmsU), st(kEM), st(kEF), st(kUPeakCmd)});
-    }
-    r.controllers.push_back(cs);
-  }
+  for (std::size_t c = 0; c < L.controllers; ++c) r.controllers.push_back(agg_.controller_stats(c, names_[c], r.exact_quantiles));
   return r;
 }
 

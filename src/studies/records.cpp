@@ -27,7 +27,7 @@ void encode_run(const RecordLayout& L, std::size_t c, const sim::RunResult& r, d
       finite = finite && (k >= kEMSettled || std::isfinite(v[k]));
     }
   }
-  p[1] = finite ? 0.0 : 1.0;
+  p[1] = !finite ? kNonFinite : r.completed && !r.verdict.empty() ? kBadVerdict : 0;
 }
 
 void encode_unbuildable(const RecordLayout& L, double* rec) {
@@ -41,6 +41,7 @@ void encode_unbuildable(const RecordLayout& L, double* rec) {
 }
 
 int status_of(const RecordLayout& L, std::size_t c, const double* rec) { return static_cast<int>(rec[L.at(c)]); }
+int flags_of(const RecordLayout& L, std::size_t c, const double* rec) { return static_cast<int>(rec[L.at(c) + 1]); }
 
 bool failed_run(const RecordLayout& L, std::size_t c, const double* rec) {
   return status_of(L, c, rec) != kCompleted || rec[L.at(c) + 1] != 0.0;

@@ -227,20 +227,7 @@ void SweepSink::consume(std::size_t item, const double* record) {
     row.index = cell_index(spec_.axes, cell);
     row.controller = c;
     row.note = note;
-    sim::ControllerStats& cs = row.stats;
-    cs.name = names_[c];
-    cs.runs = agg_.runs();
-    cs.runs_at_limit = agg_.at_limit(c);
-    cs.diverged = agg_.diverged(c);
-    cs.nonfinite = agg_.nonfinite(c);
-    cs.unbuildable = agg_.unbuildable(c);
-    for (std::size_t j = 0; j < L.joints; ++j) {
-      const auto st = [&](std::size_t f) {
-        res_.exact_quantiles = res_.exact_quantiles && agg_.at(c, j, f).exact();
-        return RunAggregate::stat(agg_.at(c, j, f));
-      };
-      cs.joints.push_back({st(kRmsE), st(kRmsU), st(kEM), st(kEF), st(kUPeakCmd)});
-    }
+    row.stats = agg_.controller_stats(c, names_[c], res_.exact_quantiles);
     res_.rows.push_back(std::move(row));
   }
   agg_.reset();

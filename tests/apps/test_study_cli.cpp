@@ -13,6 +13,7 @@
 #include <fstream>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "cli_runner.hpp"
 
@@ -37,6 +38,18 @@ void expect_same_tree(const fs::path& a, const fs::path& b) {
   std::size_t m = 0;
   for (const auto& e : fs::directory_iterator(b)) m += e.is_regular_file() ? 1 : 0;
   EXPECT_EQ(n, m);
+}
+
+// Starts `snarc <study> -o out` in dir in the background, stderr into `err`; its pid.
+pid_t start_study(const fs::path& dir, const std::string& study, const std::string& err) {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    const std::string cmd = "cd '" + dir.string() + "' && exec '" + std::string(SNARC_CLI) + "' " + study +
+                            " -o out > /dev/null 2> " + err + " < /dev/null";
+    execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  return pid;
 }
 
 }  // namespace
@@ -112,14 +125,8 @@ TEST(CliStudy, KilledAndResumedGivesTheSameBytes) {
   const auto ref = run_cli(study + " -o ref", dir);
   ASSERT_EQ(ref.code, 0) << ref.err;
 
-  const pid_t pid = fork();
+  const pid_t pid = start_study(dir, study, "/dev/null");
   ASSERT_GE(pid, 0);
-  if (pid == 0) {
-    const std::string cmd = "cd '" + dir.string() + "' && exec '" + std::string(SNARC_CLI) + "' " + study +
-                            " -o out > /dev/null 2> /dev/null < /dev/null";
-    execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
-    _exit(127);
-  }
   // Wait for the header and a few entries, then kill.
   const fs::path ck = dir / "out.partial" / "checkpoint.bin";
   std::uintmax_t header = 0, entry = 0;
@@ -182,4 +189,82 @@ TEST(CliStudy, FailedRunsExit3UnlessAllowed) {
   EXPECT_NE(ok.err.find("note: controller"), std::string::npos) << ok.err;
   const auto sw = run_cli("sweep" + kShort + " --set timing.divergence_velocity=0.01 --grid 'trajectory.omega=[1]'", dir);
   EXPECT_EQ(sw.code, 3) << sw.err;
+}
+
+namespace {
+
+// Starts `study -o out` in dir (stderr into dir/err.txt), waits until its checkpoint holds a
+// few draws, sends `signals`, and returns the exit status.
+int signal_study(const fs::path& dir, const std::string& study, const std::vector<int>& signals) {
+  const pid_t pid = start_study(dir, study, "err.txt");
+  const fs::path ck = dir / "out.partial" / "checkpoint.bin";
+  std::uintmax_t first = 0;
+  for (int i = 0; i < 4000; ++i) {
+    std::error_code ec;
+    const auto size = fs::file_size(ck, ec);
+    if (!ec && size > 0 && first == 0) first = size;
+    if (!ec && first > 0 && size > first) break;  // the header and at least one draw
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  for (int s : signals) kill(pid, s);
+  int st = 0;
+  waitpid(pid, &st, 0);
+  return st;
+}
+
+}  // namespace
+
+// The tool's one signal mechanism (guard.hpp) in a study: SIGTERM stops it at a draw boundary
+// with exit 143 and the resume line; two SIGINTs (the second exits at once if the first has
+// not finished the stop) give 130 and name the checkpoint either way.
+TEST(CliStudy, SignalsStopAtADrawAndNameTheCheckpoint) {
+  const std::string study = "montecarlo --runs 400 --seed 5 --set timing.duration=0.4 --set timing.final_window=0.2 "
+                            "--threads 1";
+  const auto dir = scratch("signals");
+  const int st = signal_study(dir, study, {SIGTERM});
+  ASSERT_TRUE(WIFEXITED(st)) << "killed instead of stopping";
+  EXPECT_EQ(WEXITSTATUS(st), 143);
+  const std::string err = slurp(dir / "err.txt");
+  EXPECT_NE(err.find("montecarlo: interrupted after"), std::string::npos) << err;
+  EXPECT_NE(err.find("--resume out"), std::string::npos) << err;
+  EXPECT_FALSE(fs::exists(dir / "out"));
+  EXPECT_TRUE(fs::exists(dir / "out.partial" / "checkpoint.bin"));
+
+  const auto dir2 = scratch("signals_twice");
+  const int st2 = signal_study(dir2, study, {SIGINT, SIGINT});
+  ASSERT_TRUE(WIFEXITED(st2)) << "killed instead of stopping";
+  EXPECT_EQ(WEXITSTATUS(st2), 130);
+  const std::string err2 = slurp(dir2 / "err.txt");
+  EXPECT_NE(err2.find("out.partial/checkpoint.bin"), std::string::npos) << err2;
+  EXPECT_FALSE(fs::exists(dir2 / "out"));
+}
+
+// A completed run whose result is not trustworthy (sim::run_verdict; here every sample is
+// rejected by a 1e-9 rad input limit) is counted apart from divergence, in montecarlo.json and
+// sweep.json / sweep.csv, and fails the study (exit 3) unless --allow-divergence.
+TEST(CliStudy, FailingVerdictsAreCountedAndExit3) {
+  const auto dir = scratch("verdict");
+  const std::string bad = " --set 'controllers[eq29].safety.input_limit=1e-9'";
+  const auto r = run_cli("montecarlo --runs 2" + kShort + bad + " -o out", dir);
+  EXPECT_EQ(r.code, 3) << r.err;
+  EXPECT_NE(r.err.find("controller eq29: 0 of 2 runs diverged, 0 non-finite, 0 unbuildable, 2 completed with a "
+                       "failing verdict"),
+            std::string::npos)
+      << r.err;
+  EXPECT_EQ(r.err.find("controller pd"), std::string::npos) << "pd has no verdict: " << r.err;
+  const std::string json = slurp(dir / "out" / "montecarlo.json");
+  const auto eq29 = json.find("\"name\": \"eq29\""), pd = json.find("\"name\": \"pd\"");
+  ASSERT_NE(eq29, std::string::npos);
+  ASSERT_NE(pd, std::string::npos);
+  EXPECT_EQ(json.substr(json.find("\"verdict_failed\"", eq29), 21), "\"verdict_failed\": 2,\n");
+  EXPECT_EQ(json.substr(json.find("\"verdict_failed\"", pd), 21), "\"verdict_failed\": 0,\n");
+  EXPECT_EQ(run_cli("montecarlo --runs 2" + kShort + bad + " --allow-divergence", dir).code, 0);
+
+  const auto sw = run_cli("sweep" + kShort + bad + " --grid 'trajectory.omega=[1]' -o sw", dir);
+  EXPECT_EQ(sw.code, 3) << sw.err;
+  EXPECT_NE(sw.err.find("controller runs completed with a failing verdict"), std::string::npos) << sw.err;
+  const std::string csv = slurp(dir / "sw" / "sweep.csv");
+  EXPECT_NE(csv.find(",controller,type,runs,diverged,nonfinite,unbuildable,verdict_failed,at_limit,"), std::string::npos);
+  EXPECT_NE(csv.find(",eq29,snarc,1,0,0,0,1,"), std::string::npos) << csv;
+  EXPECT_NE(csv.find(",pd,pd,1,0,0,0,0,"), std::string::npos) << csv;
 }

@@ -15,13 +15,13 @@ namespace snarc::report {
 const std::vector<std::string>& sweep_index_names();
 
 /// Header: cell, i_<k> per axis, the axis paths (values), controller, type, runs, diverged,
-/// nonfinite, unbuildable, at_limit, then <index>_j<J> (mean over the cell's runs) for every
+/// nonfinite, unbuildable, verdict_failed, at_limit, then <index>_j<J> (mean over the cell's runs) for every
 /// joint and index; with draws > 1 also <index>_j<J>_p95 and <index>_j<J>_worst; note last.
 std::string sweep_csv(const sim::Scenario& base, const sim::SweepResult& r);
 
 /// {"scenario", "cells", "draws", "seed", "units", "axes": [{"path", "spec", "values"}],
 ///  "rows": [{"cell", "index": [...], "values": [...], "controller", "type", "runs", "diverged",
-///  "nonfinite", "unbuildable", "runs_at_limit", "note", "joints": [{"rms_e": {mean, std,
+///  "nonfinite", "unbuildable", "verdict_failed", "runs_at_limit", "note", "joints": [{"rms_e": {mean, std,
 ///  median, p95, worst}, ...}]}]}.
 std::string sweep_json(const sim::Scenario& base, const sim::SweepResult& r);
 

@@ -32,6 +32,9 @@ struct ControllerStats {
   std::size_t diverged = 0;       ///< runs stopped early
   std::size_t nonfinite = 0;      ///< runs with a non-finite state estimate or index
   std::size_t unbuildable = 0;    ///< draws whose scenario could not be built (check_scenario)
+  /// Completed, finite runs whose result is still not trustworthy (sim::run_verdict: every
+  /// sample rejected, an empty final window).
+  std::size_t verdict_failed = 0;
 };
 
 struct MonteCarloResult {

@@ -37,14 +37,18 @@ class RunAggregate {
   std::size_t nonfinite(std::size_t c) const { return nonfinite_[c]; }
   std::size_t unbuildable(std::size_t c) const { return unbuildable_[c]; }
   std::size_t at_limit(std::size_t c) const { return at_limit_[c]; }
+  std::size_t verdict_failed(std::size_t c) const { return verdict_[c]; }
   std::size_t failed_items() const { return failed_items_; }  ///< items with any controller failed
   /// sim::Stat of a summary (mean, std, median, p95, worst = max).
   static sim::Stat stat(const Summary& s);
+  /// Controller c's counters and per-joint statistics in the report's form, named `name`;
+  /// clears `exact` when any of its quantiles came from the sketch.
+  sim::ControllerStats controller_stats(std::size_t c, const std::string& name, bool& exact) const;
 
  private:
   RecordLayout L_;
   std::vector<Summary> s_;
-  std::vector<std::size_t> div_, nonfinite_, unbuildable_, at_limit_;
+  std::vector<std::size_t> div_, nonfinite_, unbuildable_, at_limit_, verdict_;
   std::size_t runs_ = 0, failed_items_ = 0;
 };
 

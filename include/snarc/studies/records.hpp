@@ -1,6 +1,8 @@
 // The record of one work item of a Monte Carlo draw or sweep cell: for each controller of the
-// scenario, [status, non-finite flag, t_end, then per joint the 12 indices of JointIndices].
+// scenario, [status, flags, t_end, then per joint the 12 indices of JointIndices].
 // status: 0 completed, 1 stopped early (diverged), 2 the scenario could not be built.
+// flags: 1 a non-finite state or index; 2 completed and finite but with a failing verdict
+// (sim::run_verdict: every sample rejected, an empty final window).
 #pragma once
 
 #include <cstddef>
@@ -19,6 +21,7 @@ enum JointField : std::size_t {
 };
 
 enum RunStatus : int { kCompleted = 0, kDiverged = 1, kUnbuildable = 2 };
+enum RunFlag : int { kNonFinite = 1, kBadVerdict = 2 };
 
 /// Layout of the record of nc controllers on nj joints.
 struct RecordLayout {
@@ -35,7 +38,10 @@ void encode_run(const RecordLayout& L, std::size_t c, const sim::RunResult& r, d
 void encode_unbuildable(const RecordLayout& L, double* rec);
 /// Status of controller c (RunStatus).
 int status_of(const RecordLayout& L, std::size_t c, const double* rec);
-/// Controller c stopped early, produced a non-finite state or index, or could not be built.
+/// The flags of controller c (RunFlag bits).
+int flags_of(const RecordLayout& L, std::size_t c, const double* rec);
+/// Controller c stopped early, produced a non-finite state or index, could not be built, or
+/// completed with a failing verdict.
 bool failed_run(const RecordLayout& L, std::size_t c, const double* rec);
 /// Any controller failed.
 bool failed_any(const RecordLayout& L, const double* rec);
