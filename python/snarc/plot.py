@@ -4,6 +4,7 @@
   (b) a magnified part, (c) control signals, (d) tracking errors.
 - comparison(result): every controller of a simulate() result overlaid (errors and commands).
 - montecarlo_histogram(mc, index): histograms of one index over the Monte Carlo draws.
+- sweep_heatmap(sw, index): one index of a sweep over its first two axes, per controller.
 
 Each returns a matplotlib.figure.Figure; save it with fig.savefig(path).
 """
@@ -15,7 +16,7 @@ from typing import Optional, Sequence, Union
 import numpy as np
 from matplotlib.figure import Figure
 
-__all__ = ["run_figure", "comparison", "montecarlo_histogram"]
+__all__ = ["run_figure", "comparison", "montecarlo_histogram", "sweep_heatmap"]
 
 
 def _u_unit(run) -> str:
@@ -130,4 +131,42 @@ def montecarlo_histogram(mc, index: Union[str, Sequence[str]] = ("rms_e", "e_f")
             ax[i, j].set_ylabel("runs")
     ax[0, 0].legend(loc="best", fontsize=8)
     fig.suptitle(title or f"{mc.scenario.name}: Monte Carlo, {mc.runs} runs (seed {mc.seed})")
+    return fig
+
+
+def sweep_heatmap(sw, index: str = "e_f", *, joint: int = 0, stat: str = "mean",
+                  controllers: Optional[Sequence[str]] = None, title: Optional[str] = None) -> Figure:
+    """Heat maps of one index of a snarc.SweepResult over its first two axes (x: the first, y:
+    the second; further axes at their first value), one panel per controller (default: all),
+    a shared colour scale. Errors in mrad, commands in V; NaN cells (not built) left blank."""
+    if len(sw.axes) < 2:
+        raise ValueError(f"sweep_heatmap: needs two swept axes, the sweep has {len(sw.axes)}")
+    if index not in ("rms_e", "rms_u", "e_M", "e_f", "u_peak"):
+        raise ValueError(f"index: found {index!r}, allowed one of rms_e, rms_u, e_M, e_f, u_peak")
+    unit, scale = _INDEX_UNITS[index]
+    names = list(controllers) if controllers is not None else list(sw.controllers)
+    rest = (0,) * (len(sw.axes) - 2)
+    grids = [sw.grid(index, c, joint=joint, stat=stat)[(slice(None), slice(None)) + rest] * scale for c in names]
+    finite = [g[np.isfinite(g)] for g in grids]
+    lo = min((f.min() for f in finite if f.size), default=0.0)
+    hi = max((f.max() for f in finite if f.size), default=1.0)
+    (xp, xv), (yp, yv) = sw.axes[0], sw.axes[1]
+    cols = min(len(names), 4)
+    rows = (len(names) + cols - 1) // cols
+    fig = Figure(figsize=(4.2 * cols + 1, 3.6 * rows + 0.8), layout="constrained")
+    ax = fig.subplots(rows, cols, squeeze=False)
+    im = None
+    for k, (c, g) in enumerate(zip(names, grids)):
+        a = ax[k // cols, k % cols]
+        im = a.pcolormesh(np.arange(len(xv) + 1) - 0.5, np.arange(len(yv) + 1) - 0.5, g.T, vmin=lo, vmax=hi,
+                          shading="flat")
+        a.set_xticks(range(len(xv)), [f"{v:.4g}" for v in xv])
+        a.set_yticks(range(len(yv)), [f"{v:.4g}" for v in yv])
+        a.set_xlabel(xp)
+        a.set_ylabel(yp)
+        a.set_title(c)
+    for k in range(len(names), rows * cols):
+        ax[k // cols, k % cols].set_visible(False)
+    fig.colorbar(im, ax=ax, label=f"{index} ({stat}), joint {joint + 1} [{unit}]")
+    fig.suptitle(title or f"{sw.scenario.name}: sweep of {index}")
     return fig

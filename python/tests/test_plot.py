@@ -41,3 +41,14 @@ def test_run_without_series(result):
     r = snarc.simulate(result.scenario, "pd", record_series=False)
     with pytest.raises(ValueError, match="no recorded series"):
         snarc.plot.run_figure(r[0])
+
+
+def test_sweep_heatmap(tmp_path):
+    sw = snarc.sweep(None, ["trajectory.omega=[0.5,1.5]", "plant.joints[0].motor.u_max=[24,30]"],
+                     overrides=["timing.duration=0.3", "timing.final_window=0.1"], threads=1)
+    fig = snarc.plot.sweep_heatmap(sw, "e_f", controllers=["eq29", "pd"])
+    assert [a.get_title() for a in fig.axes[:2]] == ["eq29", "pd"]
+    assert fig.axes[0].get_xlabel() == "trajectory.omega"
+    fig.savefig(tmp_path / "h.png")
+    with pytest.raises(ValueError, match="index: found 'nope'"):
+        snarc.plot.sweep_heatmap(sw, "nope")
