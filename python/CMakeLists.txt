@@ -96,7 +96,8 @@ if(SNARC_BUILD_TESTS)
   set(_ex_paper_comparison --duration 8)
   set(_ex_custom_trajectory --duration 8)
   set(_ex_montecarlo_histogram --runs 4 --duration 8)
-  foreach(ex paper_comparison custom_trajectory montecarlo_histogram)
+  set(_ex_sweep_heatmap --omega [0.5,1.5] --u-max [24,30] --duration 0.5)
+  foreach(ex paper_comparison custom_trajectory montecarlo_histogram sweep_heatmap)
     add_test(NAME python.example.${ex}
       COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/python/${ex}.py ${_ex_${ex}}
               --out ${CMAKE_CURRENT_BINARY_DIR}/examples/${ex}.png)
