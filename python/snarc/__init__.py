@@ -362,8 +362,8 @@ def tune(scenario: Union[Scenario, str, os.PathLike, None] = None, *, controller
         "holdout": _count("holdout", holdout, 0, 100000), "seed": _count("seed", seed, 0, 2**64 - 1),
         "threads": _count("threads", threads, 0, 4096), "robust": robust, "objective": objective,
         "global": global_algo, "local": local_algo,
-        "fix": _pairs("fix", fix, lambda k, x: f"{k}={x!r}"),
-        "bound": _pairs("bound", bound, lambda k, x: f"{k}={x[0]!r}:{x[1]!r}"),
+        "fix": _pairs("fix", fix, lambda k, x: f"{k}={x}"),
+        "bound": _pairs("bound", bound, lambda k, x: f"{k}={x[0]}:{x[1]}"),
     }
     for k, v in (("time", time), ("settle", settle), ("weight_rms", weight_rms), ("weight_tv", weight_tv),
                  ("global_fraction", global_fraction), ("margin", margin)):
