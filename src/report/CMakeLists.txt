@@ -7,12 +7,14 @@ add_library(snarc_report STATIC
   indices_json.cpp
   montecarlo_report.cpp
   sweep_report.cpp
+  paired_report.cpp
   markdown_table.cpp
   series_csv.cpp
   atomic_write.cpp
   gnuplot.cpp
   figure_run.cpp
   figure_overlay.cpp
+  figure_terms.cpp
   figures.cpp
   html_report.cpp
   tune_report.cpp

@@ -26,6 +26,19 @@ std::string csv_number(double v) {
   return shortest(v);
 }
 
+std::string csv_text(const std::string& t) {
+  if (t.find_first_of(",\"\n\r") == std::string::npos) return t;
+  std::string out = "\"";
+  for (char c : t) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + "\"";
+}
+
+std::string md_cell(std::string t) {
+  for (char& c : t)
+    if (c == '|' || c == '\n' || c == '\r') c = ' ';
+  return t;
+}
+
 // Fixed notation with as many decimals as the significant digits need.
 std::string readable(double v, int digits) {
   if (std::isnan(v)) return "n/a";
@@ -66,12 +79,6 @@ double u_limit(const sim::Scenario& s, std::size_t j) {
   return s.plant.motors_enabled ? js.motor.u_max : js.torque_limit;
 }
 
-std::string csv_text(const std::string& t) {
-  if (t.find_first_of(",\"\n\r") == std::string::npos) return t;
-  std::string out = "\"";
-  for (char c : t) out += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return out + "\"";
-}
 
 void write_stat(JsonWriter& w, const sim::Stat& s) {
   w.begin_object();
@@ -83,10 +90,5 @@ void write_stat(JsonWriter& w, const sim::Stat& s) {
   w.end_object();
 }
 
-std::string cell_text(std::string t) {
-  for (char& c : t)
-    if (c == '|' || c == '\n' || c == '\r') c = ' ';
-  return t;
-}
 
 }  // namespace snarc::report::detail

@@ -14,7 +14,7 @@ namespace {
 
 using Cell = std::function<std::string(const sim::RunResult&, std::size_t joint)>;
 
-using detail::cell_text;
+std::string cell_text(std::string t) { return detail::md_cell(std::move(t)); }
 
 // A Markdown table row from its cells.
 std::string row(const std::vector<std::string>& cells) {

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "format.hpp"
@@ -68,9 +69,10 @@ void write_controller(detail::JsonWriter& w, const sim::ControllerStats& cs, con
   w.end_object();
 }
 
+// CSV fields, Markdown cells, JSON statistics (format.hpp).
 using detail::csv_text;
-using detail::cell_text;
 using detail::write_stat;
+std::string cell_text(std::string t) { return detail::md_cell(std::move(t)); }
 
 // A Markdown table row from its cells.
 std::string row(const std::vector<std::string>& cells) {

@@ -38,7 +38,7 @@ std::string shorten(const std::string& t, std::size_t w) {
   return out + "…";
 }
 
-using detail::cell_text;
+std::string cell_text(std::string t) { return detail::md_cell(std::move(t)); }
 
 // A padded Markdown table. `flex` columns are shortened (widest first, never below 6) until
 // every line fits `width`; `right` columns are right-aligned.
