@@ -9,7 +9,6 @@
 #include <unistd.h>
 
 #include <atomic>
-#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -21,57 +20,19 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "guard.hpp"
 #include "output_dir.hpp"
 #include "snarc/io/scenario_io.hpp"
 #include "snarc/report/report.hpp"
 #include "snarc/report/tune_report.hpp"
 #include "snarc/tune/tune.hpp"
+#include "tune_options.hpp"
 
 namespace snarc::app {
 
-struct TuneCli {
-  Options base;  // scenario, -o, --set, --controller
-  std::size_t evals = 200, draws = 4, holdout = 8;
-  double time_s = 0, weight_rms = 0.2, weight_tv = 0.05, settle = 1.0, margin = 0.5, global_fraction = 0.6;
-  std::string robust = "mean", objective = "e_f", global = "crs2", local = "bobyqa", resume;
-  std::uint64_t seed = 1;
-  int threads = 0;
-  std::vector<std::string> fixes, bounds, choices;
-  const CLI::App* app = nullptr;  // the subcommand: which options were given (they override tune:)
-};
-
 namespace {
 
-std::atomic<bool> g_stop{false};
-
-extern "C" void on_sigint(int) {
-  g_stop.store(true);
-  std::signal(SIGINT, SIG_DFL);  // a second Ctrl-C ends the process at once
-}
-
 [[noreturn]] void bad(const std::string& msg) { throw std::invalid_argument(msg); }
-
-double number(const std::string& text, const std::string& where) {
-  char* end = nullptr;
-  const double v = std::strtod(text.c_str(), &end);
-  if (text.empty() || *end != '\0') bad(where + ": '" + text + "' is not a number");
-  return v;
-}
-
-// "NAME=REST" -> (NAME, REST).
-std::pair<std::string, std::string> name_value(const std::string& text, const char* flag, const char* form) {
-  const auto eq = text.find('=');
-  if (eq == std::string::npos || eq == 0) bad(std::string(flag) + " " + text + ": expected " + form);
-  return {text.substr(0, eq), text.substr(eq + 1)};
-}
-
-std::string fnv_hex(const std::string& s) {
-  std::uint64_t h = 1469598103934665603ull;
-  for (unsigned char c : s) h = (h ^ c) * 1099511628211ull;
-  char b[20];
-  std::snprintf(b, sizeof b, "%016llx", static_cast<unsigned long long>(h));
-  return b;
-}
 
 std::string slurp(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -79,63 +40,6 @@ std::string slurp(const std::string& path) {
   std::ostringstream s;
   s << in.rdbuf();
   return s.str();
-}
-
-// "K1[0]" -> "K1".
-std::string family_of(const std::string& name) { return name.substr(0, name.find('[')); }
-
-// A scenario entry is replaced by a command-line one of the same name, or of its family when
-// the command line names the whole family ("--fix kd=30" replaces tune.bounds.kd).
-template <class T>
-void drop_overridden(std::vector<T>& v, const std::string& cli_name) {
-  const bool whole = cli_name.find('[') == std::string::npos;
-  std::erase_if(v, [&](const T& e) { return e.name == cli_name || (whole && family_of(e.name) == cli_name); });
-}
-
-// The scenario's tune: section with the options given on the command line on top.
-tune::TuneOptions to_options(const TuneCli& c, sim::TuneSpec t) {
-  auto given = [&c](const char* opt) { return c.app != nullptr && c.app->count(opt) > 0; };
-  if (!c.base.controller.empty()) t.controller = c.base.controller;
-  if (given("--evals")) t.evals = c.evals;
-  if (given("--time")) t.time = c.time_s;
-  if (given("--draws")) t.draws = c.draws;
-  if (given("--holdout")) t.holdout = c.holdout;
-  if (given("--weight-rms")) t.weight_rms = c.weight_rms;
-  if (given("--weight-tv")) t.weight_tv = c.weight_tv;
-  if (given("--settle")) t.settle = c.settle;
-  if (given("--margin")) t.margin = c.margin;
-  if (given("--global-fraction")) t.global_fraction = c.global_fraction;
-  if (given("--seed")) t.seed = c.seed;
-  if (given("--robust")) t.robust = c.robust;
-  if (given("--objective")) t.objective = c.objective;
-  if (given("--global")) t.global = c.global;
-  if (given("--local")) t.local = c.local;
-  for (const std::string& f : c.fixes) {
-    const auto [n, v] = name_value(f, "--fix", "NAME=VALUE, e.g. kd=30");
-    drop_overridden(t.fixes, n);
-    drop_overridden(t.bounds, n);
-    t.fixes.push_back({n, number(v, "--fix " + f)});
-  }
-  for (const std::string& b : c.bounds) {
-    const auto [n, v] = name_value(b, "--bound", "NAME=LO:HI, e.g. Lambda=5:100");
-    const auto colon = v.find(':');
-    if (colon == std::string::npos) bad("--bound " + b + ": expected NAME=LO:HI, e.g. Lambda=5:100");
-    drop_overridden(t.fixes, n);
-    drop_overridden(t.bounds, n);
-    t.bounds.push_back({n, number(v.substr(0, colon), "--bound " + b), number(v.substr(colon + 1), "--bound " + b)});
-  }
-  if (!c.choices.empty()) t.count_choices.clear();
-  for (const std::string& ch : c.choices) {
-    const auto [n, v] = name_value(ch, "--choices", "count=A,B,..., e.g. count=16,32,64");
-    if (n != "count") bad("--choices " + ch + ": only the network width 'count' takes a set of choices");
-    std::stringstream ss(v);
-    std::string item;
-    while (std::getline(ss, item, ',')) t.count_choices.push_back(number(item, "--choices " + ch));
-    if (t.count_choices.empty()) bad("--choices " + ch + ": no values");
-  }
-  tune::TuneOptions o = tune::options_from_spec(t);
-  o.threads = static_cast<unsigned>(c.threads);
-  return o;
 }
 
 std::string mrad(const std::vector<double>& v) {
@@ -149,13 +53,9 @@ std::string mrad(const std::vector<double>& v) {
 }
 
 int run_tune(const TuneCli& c) {
-  // Ctrl-C: stop after the evaluation in progress; the best so far is kept and written.
-  g_stop = false;
-  auto old = std::signal(SIGINT, on_sigint);
-  struct Restore {
-    void (*h)(int);
-    ~Restore() { std::signal(SIGINT, h); }
-  } restore{old};
+  // Ctrl-C / SIGTERM: stop after the evaluation in progress; the best so far is kept and
+  // written (guard.hpp; a second signal ends the process at once).
+  const SignalDefer defer(SecondSignal::Exit);
   const bool resuming = !c.resume.empty();
   if (resuming && (!c.base.scenario.empty() || !c.base.model.empty() || !c.base.sets.empty()))
     bad("--resume " + c.resume + ": the scenario comes from " + c.resume +
@@ -179,11 +79,11 @@ int run_tune(const TuneCli& c) {
   tune::TuneOptions opt = to_options(c, s.tune);
   if (std::string e = opt.validate(); !e.empty()) bad(e);
   const std::string input_yaml = io::dump_scenario(s);
-  const std::string fingerprint = opt.fingerprint() + ";scenario=" + fnv_hex(input_yaml);
+  const std::string fingerprint = tune_fingerprint(opt, input_yaml);
   if (resuming) opt.replay = tune::parse_history_csv(slurp(c.resume + "/history.csv"), fingerprint, s.joints());
   OutputDir::check_target(out_dir);
 
-  opt.stop = &g_stop;
+  opt.stop = &stop_flag();
   const bool tty = isatty(2) != 0;
   if (tty)
     opt.progress = [](const tune::Progress& p) {
@@ -232,7 +132,7 @@ int run_tune(const TuneCli& c) {
   if (r.stopped) {
     std::cerr << "interrupted: the best so far is written; continue with: snarc tune --resume " << out_dir
               << " (same options)\n";
-    return kInterrupted;
+    return stop_exit_code();
   }
   return kOk;
 }
@@ -248,7 +148,7 @@ TuneCommand add_tune(CLI::App& app) {
   TuneCli& c = *t.cli;
   auto* s = app.add_subcommand("tune", "Tune one snarc controller's gains, saturations, budget split and network (NLopt)");
   t.sub = s;
-  c.app = s;
+  c.given = [s](const char* name) { return s->count(std::string("--") + name) > 0; };
   s->add_option("scenario", c.base.scenario, "Scenario YAML file (default: builtin:paper_scara)");
   s->add_option("--model", c.base.model, "Build the scenario from this MJCF/URDF model alone, as compare --model does");
   s->add_option("-o,--out", c.base.out_dir, "Output folder: tuned.yaml, history.csv, tune.json, table.md, convergence.png");

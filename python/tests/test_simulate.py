@@ -33,9 +33,16 @@ def test_simulate_indices_equal_snarc_run(cli, tmp_path):
 
 def test_one_controller_and_series_equal_csv(cli, tmp_path, source_dir):
     path = os.path.join(source_dir, "scenarios", "paper_scara.yaml")
+<<<<<<< HEAD
     # Plain CSV at full precision: the CLI's default is csv.gz at each column's resolution.
     p, out = cli_run(cli, ["run", path, "--controller", "pd", "--series-format", "csv",
                            "--series-precision", "exact", *sets_args(SETS)], tmp_path)
+=======
+    # Plain CSV with shortest round-trip numbers: the text series_csv() gives (the CLI's
+    # default is csv.gz at each column's resolution, docs/outputs.md).
+    p, out = cli_run(cli, ["run", path, "--controller", "pd", "--series-format", "csv", "--series-precision", "exact",
+                           *sets_args(SETS)], tmp_path)
+>>>>>>> py
     assert p.returncode == 0, p.stderr
     r = snarc.simulate(snarc.load_scenario(path, SETS), "pd")
     assert [x.name for x in r] == ["pd"]
@@ -136,7 +143,7 @@ def test_unknown_controller_same_message_as_cli(cli):
 def test_montecarlo_equals_cli(cli, tmp_path):
     sets = ["timing.duration=3", "timing.final_window=1", "uncertainty.mass=0.2"]
     s = snarc.load_scenario("builtin:paper_scara", sets)
-    p = subprocess.run([cli, "montecarlo", "builtin:paper_scara", "--runs", "3", "--seed", "5", "--threads", "2", "--allow-divergence",
+    p = subprocess.run([cli, "montecarlo", "builtin:paper_scara", "--runs", "3", "--seed", "5", "--threads", "2",
                         *sets_args(sets), "-o", str(tmp_path / "mc")], capture_output=True, text=True)
     assert p.returncode == 0, p.stderr
     calls = []

@@ -79,4 +79,16 @@ double u_limit(const sim::Scenario& s, std::size_t j) {
   return s.plant.motors_enabled ? js.motor.u_max : js.torque_limit;
 }
 
+
+void write_stat(JsonWriter& w, const sim::Stat& s) {
+  w.begin_object();
+  w.member("mean", s.mean);
+  w.member("std", s.std);
+  w.member("median", s.median);
+  w.member("p95", s.p95);
+  w.member("worst", s.worst);
+  w.end_object();
+}
+
+
 }  // namespace snarc::report::detail

@@ -4,6 +4,8 @@
 #include <string>
 #include <string_view>
 
+#include "json_writer.hpp"
+#include "snarc/sim/montecarlo.hpp"
 #include "snarc/sim/scenario.hpp"
 
 namespace snarc::report::detail {
@@ -23,6 +25,9 @@ std::string csv_text(const std::string& t);
 
 /// Markdown table cell: '|' and line breaks replaced by spaces.
 std::string md_cell(std::string t);
+
+/// A summary as {"mean", "std", "median", "p95", "worst"} (NaN as null).
+void write_stat(JsonWriter& w, const sim::Stat& s);
 
 /// Human-readable: `digits` significant digits in fixed notation (exponent only when tiny or
 /// huge), "n/a" for NaN, "inf" / "-inf" for infinities.
