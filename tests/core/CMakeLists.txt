@@ -6,6 +6,7 @@ snarc_add_test(test_core_controller SOURCES test_controller.cpp LIBS snarc::core
 snarc_add_test(test_core_certificate SOURCES test_certificate.cpp LIBS snarc::core)
 snarc_add_test(test_core_allocation SOURCES test_allocation.cpp LIBS snarc::core)
 snarc_add_test(test_core_bad_input SOURCES test_bad_input.cpp LIBS snarc::core)
+snarc_add_test(test_core_vector_step SOURCES test_vector_step.cpp LIBS snarc::core)
 
 # The core must compile without exceptions and RTTI, with double promotion warned as an error:
 # this target fails the build if it does not. The test then runs the resulting program.

@@ -98,22 +98,46 @@ Status check_sample(const ControllerParams<Scalar, N, L>& p, const ControllerSta
     if (math::abs(q[i] - st.observer.q_hat[i]) > p.safety.jump_limit) return Status::MeasurementJump;
   return Status::Ok;
 }
+
+// The network and adaptation work of a step, as the reference (scalar, libm) path does it:
+// sigma(x_d) (3), its squared 2-norm and 1-norm, W_i sigma, and the update (11) + projection +
+// row norms. vector_step.hpp has the vectorised kernel with the same interface.
+struct ScalarKernel {
+  template <class Scalar, std::size_t N, std::size_t L>
+  static void sigma(const ControllerParams<Scalar, N, L>& p, const ControllerState<Scalar, N, L>& st,
+                    const Vec<Scalar, 3 * N>& x, Vec<Scalar, L>& sigma) {
+    p.network.evaluate(x, st.inv_w2, sigma);
+  }
+  template <class Scalar, std::size_t L>
+  static void sums(const Vec<Scalar, L>& sigma, std::size_t cols, Scalar& norm2, Scalar& norm1) {
+    norm2 = dot(sigma, sigma);
+    norm1 = Scalar(0);
+    for (std::size_t k = 0; k < cols; ++k) norm1 += sigma[k];
+  }
+  template <class Scalar, std::size_t L>
+  static Scalar row_dot(const Vec<Scalar, L>& w, const Vec<Scalar, L>& sigma, std::size_t cols) {
+    Scalar y{0};
+    for (std::size_t k = 0; k < cols; ++k) y += w[k] * sigma[k];
+    return y;
+  }
+  template <class Scalar, std::size_t N, std::size_t L>
+  static void adapt(const WeightSet<Scalar, N, L>& set, Mat<Scalar, N, L>& W, const Vec<Scalar, N>& g,
+                    const Vec<Scalar, L>& sigma, std::size_t cols, Vec<Scalar, N>& row_norm) {
+    for (std::size_t i = 0; i < N; ++i)
+      for (std::size_t k = 0; k < cols; ++k) W[i][k] += g[i] * sigma[k];  // (11)
+    set.project(W, cols);
+    for (std::size_t i = 0; i < N; ++i) row_norm[i] = WeightSet<Scalar, N, L>::row_norm(W, i, cols);
+  }
+};
 }  // namespace detail
 
-/// One controller sample.
-///
-/// \param t      time of the sample (s), non-decreasing between calls
-/// \param ts     sample period (s) over which the states are advanced, 0 < ts <= max_sample_period
-/// \param q      measured joint positions (rad), dim N
-/// \param q_d, qd_d, qdd_d  desired position (rad), velocity (rad/s), acceleration (rad/s^2)
-/// \param u      [out] command (output units), dim N; always finite and |u_i| <= output_limit_i
-/// \return Ok, or why the sample was rejected. On a rejected sample no state changes and u is
-///         the last command (hold); after `safety.hold_limit` rejected samples in a row u = 0
-///         and the status is HoldLimitReached. The next good sample resumes normal control.
-template <class Scalar, std::size_t N, std::size_t L>
-[[nodiscard]] Status controller_step(const ControllerParams<Scalar, N, L>& p, ControllerState<Scalar, N, L>& st,
-                                     Scalar t, Scalar ts, const Vec<Scalar, N>& q, const Vec<Scalar, N>& q_d,
-                                     const Vec<Scalar, N>& qd_d, const Vec<Scalar, N>& qdd_d, Vec<Scalar, N>& u) {
+/// One controller sample; arguments and result as for controller_step() below.
+/// `kernel` does the network and adaptation work (detail::ScalarKernel: the reference path).
+template <class Scalar, std::size_t N, std::size_t L, class Kernel>
+[[nodiscard]] Status controller_step_with(const ControllerParams<Scalar, N, L>& p, ControllerState<Scalar, N, L>& st,
+                                          const Kernel& kernel, Scalar t, Scalar ts, const Vec<Scalar, N>& q,
+                                          const Vec<Scalar, N>& q_d, const Vec<Scalar, N>& qd_d,
+                                          const Vec<Scalar, N>& qdd_d, Vec<Scalar, N>& u) {
   // Reject untrustworthy samples: hold, then stop.
   if (Status s = detail::check_sample(p, st, t, ts, q, q_d, qd_d, qdd_d); !ok(s)) {
     if (s == Status::NotReset) {
@@ -153,10 +177,10 @@ template <class Scalar, std::size_t N, std::size_t L>
 
   // Network term -W_hat sigma(x_d) of (10), (3); sigma scaled down if ever above the
   // certified sups of its 2-norm and 1-norm, so the certificate holds for any input.
-  p.network.evaluate(RbfNetwork<Scalar, N, L>::input(q_d, qd_d, qdd_d), st.inv_w2, st.sigma);
-  Scalar sn = math::sqrt(dot(st.sigma, st.sigma));
-  Scalar s1{0};
-  for (std::size_t k = 0; k < cols; ++k) s1 += st.sigma[k];
+  kernel.sigma(p, st, RbfNetwork<Scalar, N, L>::input(q_d, qd_d, qdd_d), st.sigma);
+  Scalar sn{0}, s1{0};
+  kernel.sums(st.sigma, cols, sn, s1);
+  sn = math::sqrt(sn);
   const Scalar cap2 = p.effective_sigma_sup(), cap1 = p.effective_sigma_sup1();
   if (sn > cap2 || s1 > cap1) {
     const Scalar c = math::min(sn > cap2 ? cap2 / sn : Scalar(1), s1 > cap1 ? cap1 / s1 : Scalar(1)) *
@@ -166,11 +190,7 @@ template <class Scalar, std::size_t N, std::size_t L>
     ++st.sigma_cap_count;
   }
   tm.sigma_norm = sn;
-  for (std::size_t i = 0; i < N; ++i) {
-    Scalar y{0};
-    for (std::size_t k = 0; k < cols; ++k) y += st.W[i][k] * st.sigma[k];
-    tm.u_network[i] = -y;
-  }
+  for (std::size_t i = 0; i < N; ++i) tm.u_network[i] = -kernel.row_dot(st.W[i], st.sigma, cols);
 
   // Robust term -alpha_hat s_h(nu alpha_hat r_hat / gamma_d(t)) of (10), s_h = tanh.
   tm.gamma_d = p.gamma_d.value(t);
@@ -192,15 +212,14 @@ template <class Scalar, std::size_t N, std::size_t L>
 
   // Adaptation (11)-(12), sampled form: Euler update then projection onto the set.
   Scalar r_norm2{0};
+  Vec<Scalar, N> g{};
   for (std::size_t i = 0; i < N; ++i) {
-    const Scalar g = ts * p.Gamma_W[i] * tm.r_hat[i];
-    for (std::size_t k = 0; k < cols; ++k) st.W[i][k] += g * st.sigma[k];  // (11)
+    g[i] = ts * p.Gamma_W[i] * tm.r_hat[i];
     r_norm2 += tm.r_hat[i] * tm.r_hat[i];
   }
-  p.weight_set.project(st.W, cols);
+  kernel.adapt(p.weight_set, st.W, g, st.sigma, cols, tm.w_row_norm);  // (11), projection, ||W_i||
   const Interval<Scalar> alpha_set{Scalar(0), p.alpha_bar};
   st.alpha = alpha_set.project(st.alpha + ts * p.gamma_alpha * math::sqrt(r_norm2));  // (12)
-  for (std::size_t i = 0; i < N; ++i) tm.w_row_norm[i] = WeightSet<Scalar, N, L>::row_norm(st.W, i, cols);
   tm.alpha_hat = st.alpha;
 
   // Observer states to the next sample.
@@ -209,6 +228,23 @@ template <class Scalar, std::size_t N, std::size_t L>
   st.has_t_last = true;
   ++st.steps;
   return Status::Ok;
+}
+
+/// One controller sample on the reference path (scalar loops, libm exp).
+///
+/// \param t      time of the sample (s), non-decreasing between calls
+/// \param ts     sample period (s) over which the states are advanced, 0 < ts <= max_sample_period
+/// \param q      measured joint positions (rad), dim N
+/// \param q_d, qd_d, qdd_d  desired position (rad), velocity (rad/s), acceleration (rad/s^2)
+/// \param u      [out] command (output units), dim N; always finite and |u_i| <= output_limit_i
+/// \return Ok, or why the sample was rejected. On a rejected sample no state changes and u is
+///         the last command (hold); after `safety.hold_limit` rejected samples in a row u = 0
+///         and the status is HoldLimitReached. The next good sample resumes normal control.
+template <class Scalar, std::size_t N, std::size_t L>
+[[nodiscard]] Status controller_step(const ControllerParams<Scalar, N, L>& p, ControllerState<Scalar, N, L>& st,
+                                     Scalar t, Scalar ts, const Vec<Scalar, N>& q, const Vec<Scalar, N>& q_d,
+                                     const Vec<Scalar, N>& qd_d, const Vec<Scalar, N>& qdd_d, Vec<Scalar, N>& u) {
+  return controller_step_with(p, st, detail::ScalarKernel{}, t, ts, q, q_d, qd_d, qdd_d, u);
 }
 
 /// Parameters and state together, with the interface a real-time loop calls.
@@ -248,7 +284,7 @@ class Controller {
   const StepTerms<Scalar, N>& terms() const { return state_.terms; }
   Certificate<Scalar, N> certificate() const { return params_.certificate(); }
 
- private:
+ protected:
   Params params_{};
   State state_{};
   bool configured_ = false;

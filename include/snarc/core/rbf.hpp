@@ -69,7 +69,11 @@ struct RbfNetwork {
 
   /// Same, with 1 / lambda_k^2 precomputed by inverse_widths_squared() (no division per neuron).
   void evaluate(const Vec<Scalar, kInputs>& x, const Vec<Scalar, L>& inv_w2, Vec<Scalar, L>& sigma) const {
-    const Vec<Scalar, kInputs> xs = scale(x);
+    evaluate_scaled(scale(x), inv_w2, sigma);
+  }
+
+  /// Same, on the already scaled input xs = scale(x).
+  void evaluate_scaled(const Vec<Scalar, kInputs>& xs, const Vec<Scalar, L>& inv_w2, Vec<Scalar, L>& sigma) const {
     for (std::size_t k = 0; k < count; ++k) {
       Scalar d2{0};
       for (std::size_t j = 0; j < kInputs; ++j) {
@@ -138,8 +142,11 @@ struct RbfNetwork {
   [[nodiscard]] Status place_by_arc_length(Fn&& xd, Scalar t0, Scalar period, std::size_t n, std::size_t samples = 4000) {
     if (n == 0 || n > L || !(period > Scalar(0)) || samples < n) return Status::InvalidNetwork;
     const Scalar dt = period / static_cast<Scalar>(samples);
+    // Piece k runs from a = x~(t0 + k dt) to b = x~(t0 + (k+1) dt); b becomes the next a
+    // (the same time expression, so the same point: one evaluation per piece end).
     auto piece = [&](std::size_t k, Vec<Scalar, kInputs>& a, Vec<Scalar, kInputs>& b) {
-      a = scale(xd(t0 + dt * static_cast<Scalar>(k)));
+      if (k == 0) a = scale(xd(t0 + dt * static_cast<Scalar>(k)));
+      else a = b;
       b = scale(xd(t0 + dt * static_cast<Scalar>(k + 1)));
       Scalar d2{0};
       for (std::size_t j = 0; j < kInputs; ++j) d2 += (b[j] - a[j]) * (b[j] - a[j]);
@@ -198,18 +205,18 @@ struct SigmaSup {
 template <class Scalar, std::size_t N, std::size_t L, class Fn>
 SigmaSup<Scalar> sigma_sups(const RbfNetwork<Scalar, N, L>& net, Fn&& xd, Scalar t0, Scalar t1, Scalar dt) {
   constexpr std::size_t D = RbfNetwork<Scalar, N, L>::kInputs;
-  Vec<Scalar, L> sigma{};
+  Vec<Scalar, L> sigma{}, inv_w2{};
+  net.inverse_widths_squared(inv_w2);
   Scalar best{0}, best1{0};
   Scalar max_step{0};
   Vec<Scalar, D> prev = net.scale(xd(t0));
   for (Scalar t = t0; t <= t1; t += dt) {
-    const Vec<Scalar, D> x = xd(t);
-    net.evaluate(x, sigma);
+    const Vec<Scalar, D> xs = net.scale(xd(t));
+    net.evaluate_scaled(xs, inv_w2, sigma);
     best = math::max(best, math::sqrt(dot(sigma, sigma)));
     Scalar s1{0};
     for (std::size_t k = 0; k < net.count; ++k) s1 += sigma[k];
     best1 = math::max(best1, s1);
-    const Vec<Scalar, D> xs = net.scale(x);
     Scalar d2{0};
     for (std::size_t j = 0; j < D; ++j) d2 += (xs[j] - prev[j]) * (xs[j] - prev[j]);
     max_step = math::max(max_step, math::sqrt(d2));
