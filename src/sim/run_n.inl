@@ -59,13 +59,13 @@ std::string certificate_message(const core::ControllerParams<double, N, L>& p, s
 }
 
 // The paper's controller at the smallest network capacity that holds `count` centres.
-template <std::size_t N, std::size_t L>
+template <std::size_t N, std::size_t L, class Ctl>
 std::unique_ptr<detail::SimController<N>> make_snarc_l(const SnarcSpec& spec, const ReferenceFn<N>& ref,
                                                         const std::vector<double>& lim, std::string& err) {
   auto p = std::make_unique<core::ControllerParams<double, N, L>>();
   err = build_snarc_params<N, L>(spec, ref, lim, *p);
   if (!err.empty()) return nullptr;
-  auto c = std::make_unique<detail::SnarcSim<N, L>>(*p);
+  auto c = std::make_unique<detail::SnarcSim<N, L, Ctl>>(*p);
   if (!core::ok(c->status())) {
     if (c->status() == core::Status::CertificateExceedsLimit) {
       err = certificate_message(*p, c->joint());
@@ -81,7 +81,8 @@ std::unique_ptr<detail::SimController<N>> make_snarc_l(const SnarcSpec& spec, co
 
 template <std::size_t N>
 std::unique_ptr<detail::SimController<N>> make_controller(const Scenario& s, const ControllerSpec& cs,
-                                                          const ReferenceFn<N>& ref, std::string& err) {
+                                                          const ReferenceFn<N>& ref, std::string& err,
+                                                          bool vector_step = false) {
   const std::vector<double> lim = detail::output_limits(s);
   Arr<N> limit{};
   for (std::size_t i = 0; i < N; ++i) limit[i] = lim[i];
@@ -89,7 +90,11 @@ std::unique_ptr<detail::SimController<N>> make_controller(const Scenario& s, con
     case ControllerType::Snarc: {
       const std::size_t n = cs.snarc.network.count;
       std::unique_ptr<SimController<N>> c;
-      const bool compiled = dispatch_network(n, [&](auto l) { c = make_snarc_l<N, decltype(l)::value>(cs.snarc, ref, lim, err); });
+      const bool compiled = dispatch_network(n, [&](auto l) {
+        constexpr std::size_t L = decltype(l)::value;
+        if (vector_step) c = make_snarc_l<N, L, core::VectorController<double, N, L>>(cs.snarc, ref, lim, err);
+        else c = make_snarc_l<N, L, core::Controller<double, N, L>>(cs.snarc, ref, lim, err);
+      });
       if (!compiled) err = "network.count: " + std::to_string(n) + " is outside 1.." + std::to_string(max_network_size());
       return c;
     }
@@ -137,7 +142,7 @@ RunResult run_n(const Scenario& s, std::size_t index, const RunOptions& opt) {
   if (!err.empty()) throw std::invalid_argument(err);
   if (err = check_reference_limits<N>(s, ref); !err.empty()) throw std::invalid_argument(err);
   const ControllerSpec& cs = s.controllers.at(index);
-  auto ctl = make_controller<N>(s, cs, ref, err);
+  auto ctl = make_controller<N>(s, cs, ref, err, opt.vector_step);
   if (!ctl) throw std::invalid_argument("controllers[" + std::to_string(index) + "] (" + cs.name + "): " + err);
 
   // Sensors and actuator models per joint.

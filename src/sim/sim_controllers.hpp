@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "snarc/core/controller.hpp"
+#include "snarc/core/vector_step.hpp"
 #include "snarc/plant/plant.hpp"
 #include "snarc/sim/baselines.hpp"
 #include "snarc/sim/reference.hpp"
@@ -43,14 +44,15 @@ class SimController {
   virtual std::uint64_t rejected() const { return 0; }
 };
 
-/// The paper's controller with a network of capacity L.
-template <std::size_t N, std::size_t L>
+/// The paper's controller with a network of capacity L; Ctl is core::Controller (reference
+/// step) or core::VectorController (vectorised step).
+template <std::size_t N, std::size_t L, class Ctl = core::Controller<double, N, L>>
 class SnarcSim final : public SimController<N> {
  public:
   explicit SnarcSim(const core::ControllerParams<double, N, L>& p) { status_ = ctl_.configure(p, &joint_); }
   core::Status status() const { return status_; }
   std::size_t joint() const { return joint_; }
-  const core::Controller<double, N, L>& core() const { return ctl_; }
+  const Ctl& core() const { return ctl_; }
 
   void reset(const Arr<N>& q0, const Arr<N>& qd_d0) override { ctl_.reset(q0, qd_d0); }
   void step(double t, double ts, const Arr<N>& q, const Reference<N>& r, const plant::Plant<N>&, Arr<N>& u) override {
@@ -80,7 +82,7 @@ class SnarcSim final : public SimController<N> {
   std::uint64_t rejected() const override { return ctl_.state().rejected; }
 
  private:
-  core::Controller<double, N, L> ctl_;
+  Ctl ctl_;
   core::Status status_ = core::Status::Ok;
   std::size_t joint_ = 0;
 };

@@ -11,3 +11,5 @@ target_include_directories(test_sim_dispatch PRIVATE ${PROJECT_SOURCE_DIR}/src/s
 if(TARGET snarc::mujoco)
   target_compile_definitions(test_sim_dispatch PRIVATE SNARC_HAS_MUJOCO=1)
 endif()
+snarc_add_test(test_sim_network_cache SOURCES test_network_cache.cpp LIBS snarc::sim)
+snarc_add_test(test_sim_integration_accuracy SOURCES test_integration_accuracy.cpp LIBS snarc::sim)

@@ -17,7 +17,8 @@ template <std::size_t N>
 class ReferenceFn {
  public:
   /// Builds from the scenario; `error` receives a message when it cannot.
-  ReferenceFn(const TrajectorySpec& spec, const plant::Arm2Params& arm, std::string& error) : kind_(spec.kind) {
+  ReferenceFn(const TrajectorySpec& spec, const plant::Arm2Params& arm, std::string& error)
+      : kind_(spec.kind), spec_(spec), l1_(arm.l1), l2_(arm.l2) {
     if (kind_ == TrajectoryKind::Infinity) {
       if constexpr (N != 2) {
         error = "trajectory: the infinity path needs a 2-joint planar arm";
@@ -107,6 +108,8 @@ class ReferenceFn {
   /// Start of the periodic part (s): after the smooth-start ramp, if any.
   double periodic_start() const { return t0_; }
   TrajectoryKind kind() const { return kind_; }
+  /// True when `o` was built from an equal trajectory spec and arm lengths (then o(t) == (*this)(t)).
+  bool same_source(const ReferenceFn& o) const { return l1_ == o.l1_ && l2_ == o.l2_ && spec_ == o.spec_; }
   /// Times (s) within one period where the reference has a knot (waypoint or table row), for checks.
   std::vector<double> knots() const {
     std::vector<double> k;
@@ -125,6 +128,8 @@ class ReferenceFn {
 
  private:
   TrajectoryKind kind_;
+  TrajectorySpec spec_;  ///< what it was built from (construction cache key)
+  double l1_ = 0, l2_ = 0;
   InfinityPath path_{};
   JointSinusoid<N> sin_{};
   WaypointPath way_{};

@@ -59,6 +59,8 @@ struct TrajectorySpec {
   WaypointParams waypoints{};     ///< waypoints (durations empty: from the limits)
   std::string file;               ///< csv: resolved path of the table (for show)
   TrajectoryTable table{};        ///< csv: the table read by the loader
+
+  bool operator==(const TrajectorySpec&) const = default;  ///< every field (construction cache key)
 };
 
 enum class ControllerType { Snarc, Pd, ComputedTorque };
@@ -81,6 +83,8 @@ struct NetworkSpec {
   std::vector<double> gain, offset;         ///< 3N each when auto_scaling is false
   std::vector<std::size_t> grid;            ///< 3N points per dimension (grid placement)
   double grid_margin = 0.1;                 ///< grid box = x_d range enlarged by this fraction
+
+  bool operator==(const NetworkSpec&) const = default;  ///< every field (construction cache key)
 };
 
 /// The paper's controller (10)-(16), run-time sized.

@@ -21,6 +21,9 @@ struct RunOptions {
   /// When set and true, the run stops at the next sample boundary (completed = false,
   /// interrupted = true); simulate_all runs no further controller. May be null.
   const std::atomic<bool>* stop = nullptr;
+  /// Run the paper's controller with the vectorised step (core/vector_step.hpp) instead of the
+  /// reference scalar step: same law, results within the documented tolerance, not bit-equal.
+  bool vector_step = false;
 };
 
 /// Checks that every part of the scenario can be built: plant, trajectory inside the

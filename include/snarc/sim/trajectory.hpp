@@ -39,6 +39,8 @@ struct InfinityPathParams {
   double reach_margin = 0.02;    ///< keep r within [|l1-l2|+m, l1+l2-m], m
   double min_abs_sin_q2 = 0.1;   ///< keep |sin q2| >= this (away from the singularity)
 
+  bool operator==(const InfinityPathParams&) const = default;  ///< every field (construction cache key)
+
   /// Finite, a >= 0, omega > 0, t_ramp >= 0, l1, l2 > 0, margins >= 0.
   snarc::plant::Validation validate() const {
     using snarc::plant::invalid;

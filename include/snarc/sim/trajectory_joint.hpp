@@ -40,6 +40,8 @@ struct WaypointParams {
   std::vector<double> max_velocity;         ///< rad/s per joint (used when durations is empty)
   std::vector<double> max_acceleration;     ///< rad/s^2 per joint (used when durations is empty)
   bool repeat = false;                      ///< add a segment back to the first point, repeat
+
+  bool operator==(const WaypointParams&) const = default;  ///< every field (construction cache key)
 };
 
 /// Segment durations (s) so that no joint exceeds max_velocity or max_acceleration on any
@@ -138,6 +140,8 @@ struct TrajectoryTable {
   std::vector<double> t;
   std::vector<double> q, qd, qdd;  ///< qd, qdd empty: derived from the spline
   bool repeat = false;             ///< periodic with period t_last (q, qd, qdd at t_last = at 0)
+
+  bool operator==(const TrajectoryTable&) const = default;  ///< every field (construction cache key)
 };
 
 /// C^2 interpolation of a TrajectoryTable with exact derivatives.
