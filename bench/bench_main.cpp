@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "snarc/plant/analytic_plant2.hpp"
+#include "snarc/sim/network_cache.hpp"
 #include "snarc/sim/simulator.hpp"
 #include "support.hpp"
 #ifdef SNARC_BENCH_HAS_MUJOCO
@@ -21,10 +22,11 @@ namespace {
 using namespace snarc;
 
 // Controller: one step per iteration at t = k Ts over the precomputed periodic reference.
-template <class S, std::size_t N, std::size_t L>
+// Ctl: core::Controller (reference scalar step) or core::VectorController (vectorised step).
+template <class S, std::size_t N, std::size_t L, class Ctl = core::Controller<S, N, L>>
 void bm_controller(benchmark::State& state) {
   const auto ref = bench::make_ref_table<S, N>();
-  core::Controller<S, N, L> ctl;
+  Ctl ctl;
   if (!core::ok(ctl.configure(bench::make_params<S, N, L>()))) {
     state.SkipWithError("controller params rejected");
     return;
@@ -99,7 +101,11 @@ void bm_plant_mujoco(benchmark::State& state, const char* model, mujoco::Steppin
 
 // Closed loop: one whole simulate() call (construction included) per iteration. `h_int` > 0
 // replaces the plant step; `duration` > 0 shortens the run (2 samples: construction only).
-void bm_closed_loop(benchmark::State& state, bool mujoco, double h_int, double duration) {
+// `warm`: the construction cache (sim/network_cache.hpp) keeps the network design between
+// iterations, as between the check and the run, or between Monte Carlo draws; otherwise it is
+// cleared before each iteration (a cold design every run). `vector`: the vectorised step.
+void bm_closed_loop(benchmark::State& state, bool mujoco, double h_int, double duration, bool warm,
+                    bool vector) {
   std::string source;
   sim::Scenario sc = bench::paper_scenario(mujoco, &source);
   if (h_int > 0) sc.plant.h_int = h_int;
@@ -113,9 +119,11 @@ void bm_closed_loop(benchmark::State& state, bool mujoco, double h_int, double d
   }
   sim::RunOptions opt;
   opt.record_series = false;
+  opt.vector_step = vector;
   double rms_mm = 0;
   bool completed = true;
   for (auto _ : state) {
+    if (!warm) sim::clear_network_cache();
     const sim::RunResult r = sim::simulate(sc, 0, opt);
     benchmark::DoNotOptimize(r.task_rms_mm);
     rms_mm = r.task_rms_mm;
@@ -137,6 +145,10 @@ void register_controller(const char* type) {
   benchmark::RegisterBenchmark((base + "64").c_str(), bm_controller<S, N, 64>);
   benchmark::RegisterBenchmark((base + "128").c_str(), bm_controller<S, N, 128>);
   benchmark::RegisterBenchmark((base + "256").c_str(), bm_controller<S, N, 256>);
+  // The vectorised step (core/vector_step.hpp) at l = 32 and 64.
+  const std::string vec = std::string("controller_step_vec/") + type + "/N" + std::to_string(N) + "/L";
+  benchmark::RegisterBenchmark((vec + "32").c_str(), bm_controller<S, N, 32, core::VectorController<S, N, 32>>);
+  benchmark::RegisterBenchmark((vec + "64").c_str(), bm_controller<S, N, 64, core::VectorController<S, N, 64>>);
 }
 
 // CPU model name from /proc/cpuinfo, for the report's context.
@@ -175,15 +187,26 @@ int main(int argc, char** argv) {
                                d6);
 #endif
   // Closed loop, 20 s of simulated time per iteration.
-  benchmark::RegisterBenchmark("closed_loop_20s/analytic", bm_closed_loop, false, 0.0, 0.0)
+  benchmark::RegisterBenchmark("closed_loop_20s/analytic", bm_closed_loop, false, 0.0, 0.0, false, false)
       ->Unit(benchmark::kMillisecond);
 #ifdef SNARC_BENCH_HAS_MUJOCO
-  benchmark::RegisterBenchmark("closed_loop_20s/mujoco", bm_closed_loop, true, 0.0, 0.0)->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("closed_loop_20s/mujoco", bm_closed_loop, true, 0.0, 0.0, false, false)->Unit(benchmark::kMillisecond);
 #endif
   // For the analysis: one RK4 step per 1 ms sample instead of ten, and construction alone.
-  benchmark::RegisterBenchmark("closed_loop_20s/analytic_h1e-3", bm_closed_loop, false, 1e-3, 0.0)
+  benchmark::RegisterBenchmark("closed_loop_20s/analytic_h1e-3", bm_closed_loop, false, 1e-3, 0.0, false, false)
       ->Unit(benchmark::kMillisecond);
-  benchmark::RegisterBenchmark("closed_loop_setup/analytic", bm_closed_loop, false, 0.0, 2e-3)
+  benchmark::RegisterBenchmark("closed_loop_setup/analytic", bm_closed_loop, false, 0.0, 2e-3, false, false)
+      ->Unit(benchmark::kMillisecond);
+  // Issue 17: the construction cache warm (every run after the first of a process), the
+  // vectorised step, and both with one RK4 step per sample.
+  benchmark::RegisterBenchmark("closed_loop_20s/analytic_warm", bm_closed_loop, false, 0.0, 0.0, true, false)
+      ->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("closed_loop_20s/analytic_warm_vector", bm_closed_loop, false, 0.0, 0.0, true, true)
+      ->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("closed_loop_20s/analytic_h1e-3_warm_vector", bm_closed_loop, false, 1e-3, 0.0, true,
+                               true)
+      ->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("closed_loop_setup/analytic_warm", bm_closed_loop, false, 0.0, 2e-3, true, false)
       ->Unit(benchmark::kMillisecond);
 
   // Machine and build context, written into the JSON as well.

@@ -89,6 +89,13 @@ template <class S, std::size_t N, std::size_t L>
   return c.step(t, ts, q, q_d, qd_d, qdd_d, u);
 }
 
+template <class S, std::size_t N, std::size_t L>
+[[gnu::noinline]] core::Status step_once(core::VectorController<S, N, L>& c, S t, S ts, const core::Vec<S, N>& q,
+                                         const core::Vec<S, N>& q_d, const core::Vec<S, N>& qd_d,
+                                         const core::Vec<S, N>& qdd_d, core::Vec<S, N>& u) {
+  return c.step(t, ts, q, q_d, qd_d, qdd_d, u);
+}
+
 template <std::size_t N>
 [[gnu::noinline]] void advance_once(plant::Plant<N>& p, double t, double h, const plant::Vec<N>& u) {
   p.advance(t, h, u);
@@ -164,6 +171,10 @@ sim::Scenario paper_scenario(bool mujoco, std::string* source) {
 #define SNARC_BENCH_CTRL(S, N, L)                                                              \
   template core::ControllerParams<S, N, L> make_params<S, N, L>();                            \
   template core::Status step_once<S, N, L>(core::Controller<S, N, L>&, S, S,                   \
+                                           const core::Vec<S, N>&, const core::Vec<S, N>&,     \
+                                           const core::Vec<S, N>&, const core::Vec<S, N>&,     \
+                                           core::Vec<S, N>&);                                  \
+  template core::Status step_once<S, N, L>(core::VectorController<S, N, L>&, S, S,             \
                                            const core::Vec<S, N>&, const core::Vec<S, N>&,     \
                                            const core::Vec<S, N>&, const core::Vec<S, N>&,     \
                                            core::Vec<S, N>&);

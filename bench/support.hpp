@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "snarc/core/controller.hpp"
+#include "snarc/core/vector_step.hpp"
 #include "snarc/plant/plant.hpp"
 #include "snarc/sim/scenario.hpp"
 
@@ -38,6 +39,12 @@ core::Status step_once(core::Controller<S, N, L>& c, S t, S ts, const core::Vec<
                        const core::Vec<S, N>& q_d, const core::Vec<S, N>& qd_d,
                        const core::Vec<S, N>& qdd_d, core::Vec<S, N>& u);
 
+/// Same for the vectorised controller (core/vector_step.hpp).
+template <class S, std::size_t N, std::size_t L>
+core::Status step_once(core::VectorController<S, N, L>& c, S t, S ts, const core::Vec<S, N>& q,
+                       const core::Vec<S, N>& q_d, const core::Vec<S, N>& qd_d,
+                       const core::Vec<S, N>& qdd_d, core::Vec<S, N>& u);
+
 /// One plant advance by h from t with u held, never inlined into the caller.
 template <std::size_t N>
 void advance_once(plant::Plant<N>& p, double t, double h, const plant::Vec<N>& u);
@@ -55,6 +62,9 @@ bool have_mujoco();
   extern template core::ControllerParams<S, N, L> make_params<S, N, L>();                     \
   extern template core::Status step_once<S, N, L>(                                            \
       core::Controller<S, N, L>&, S, S, const core::Vec<S, N>&, const core::Vec<S, N>&,        \
+      const core::Vec<S, N>&, const core::Vec<S, N>&, core::Vec<S, N>&);                    \
+  extern template core::Status step_once<S, N, L>(                                            \
+      core::VectorController<S, N, L>&, S, S, const core::Vec<S, N>&, const core::Vec<S, N>&,  \
       const core::Vec<S, N>&, const core::Vec<S, N>&, core::Vec<S, N>&);
 #define SNARC_BENCH_CTRL_ALL_L(S, N) \
   SNARC_BENCH_CTRL(S, N, 16)         \

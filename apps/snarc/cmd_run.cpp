@@ -83,7 +83,7 @@ int stage_and_commit(OutputDir& out, const sim::Scenario& s, const std::vector<s
 
 }  // namespace
 
-int simulate_and_report(const sim::Scenario& s, const std::string& out_dir) {
+int simulate_and_report(const sim::Scenario& s, const std::string& out_dir, bool vector_step) {
   // Fail on an unusable -o, a too large output or too little disk before spending time simulating.
   if (!out_dir.empty()) {
     OutputDir::check_target(out_dir, output_names(s));
@@ -95,6 +95,7 @@ int simulate_and_report(const sim::Scenario& s, const std::string& out_dir) {
   const SignalDefer defer;
   sim::RunOptions opt;
   opt.stop = &stop_flag();
+  opt.vector_step = vector_step;
   const bool tty = isatty(2) != 0;
   if (tty) opt.progress = [](double f) { std::fprintf(stderr, "\rsimulating %3.0f%%", 100.0 * f); };
   const std::vector<sim::RunResult> runs = sim::simulate_all(s, opt);
@@ -143,7 +144,7 @@ int cmd_run(const Options& o) {
     }
     s.controllers = keep;
   }
-  return simulate_and_report(s, o.out_dir);
+  return simulate_and_report(s, o.out_dir, o.vector_step);
 }
 
 int cmd_compare(const Options& o) {
@@ -157,7 +158,7 @@ int cmd_compare(const Options& o) {
     }
     return kOk;
   }
-  return simulate_and_report(load(o), o.out_dir);
+  return simulate_and_report(load(o), o.out_dir, o.vector_step);
 }
 
 }  // namespace snarc::app

@@ -33,6 +33,7 @@ struct Options {
   std::string model;                  ///< run/compare/show --model FILE: scenario from the model alone
   std::string resume_dir;             ///< montecarlo/sweep --resume DIR
   bool allow_divergence = false;      ///< montecarlo/sweep: failed runs exit 0, not 3
+  bool vector_step = false;           ///< run/compare: vectorised controller step (sim::RunOptions)
   std::vector<std::string> grids;     ///< sweep --grid path=spec
   long long draws = 0;                ///< sweep --draws per cell
   std::string heatmap;                ///< sweep --heatmap AXIS1,AXIS2,INDEX
@@ -60,6 +61,6 @@ void print_model_notes(const sim::Scenario& s, std::ostream& err);
 int cmd_sweep(const Options& o);       ///< snarc sweep
 
 /// Simulates s, prints the table, writes -o output; the exit code.
-int simulate_and_report(const sim::Scenario& s, const std::string& out_dir);
+int simulate_and_report(const sim::Scenario& s, const std::string& out_dir, bool vector_step = false);
 
 }  // namespace snarc::app

@@ -46,6 +46,7 @@ int dispatch(int argc, char** argv) {
   run->add_option("--model", o.model, "Build the scenario from this MJCF/URDF model alone (instead of a scenario file)");
   run->add_option("--max-output", o.max_output, "Refuse an -o output estimated above this many bytes (default 4e9)")
       ->check(CLI::PositiveNumber);
+  run->add_flag("--vector-step", o.vector_step, "Vectorised controller step (faster; within docs/performance.md's tolerance, not bit-equal)");
 
   auto* cmp = app.add_subcommand("compare", "Simulate every controller and compare (default: the built-in paper scenario)");
   cmp->add_option("scenario", o.scenario, "Scenario YAML file (default: builtin:paper_scara)");
@@ -54,6 +55,7 @@ int dispatch(int argc, char** argv) {
   cmp->add_flag("--list", o.list, "List the built-in scenarios");
   cmp->add_option("--model", o.model, "Build the scenario from this MJCF/URDF model alone (instead of a scenario file)");
   cmp->add_option("--max-output", o.max_output, "As for run")->check(CLI::PositiveNumber);
+  cmp->add_flag("--vector-step", o.vector_step, "As for run");
 
   auto* show = app.add_subcommand("show", "Print the resolved scenario (every default filled in) as YAML");
   show->add_option("scenario", o.scenario, "Scenario YAML file (default: builtin:paper_scara)");
