@@ -39,12 +39,13 @@ TEST(IntegrationAccuracy, ShippedPlantStepAgainstFineReference) {
   ASSERT_EQ(h, 1e-4) << "the shipped default changed: re-measure the bounds";
   const Gap g = gap_to_reference(h, 1.0);
   std::printf("plant_step %g vs 1e-5, 1 s: max |dq| %.3g rad, task rms relative %.3g\n", h, g.q, g.rms);
-  EXPECT_LE(g.q, 2e-5);
-  EXPECT_LE(g.rms, 1e-3);
+  // RK4's error falls as h^4: measured 8.4e-10 rad and 1.8e-10 (docs/performance.md).
+  EXPECT_LE(g.q, 5e-9);
+  EXPECT_LE(g.rms, 1e-8);
   // The test can tell steps apart: ten times coarser is visibly worse.
   const Gap coarse = gap_to_reference(1e-3, 1.0);
   std::printf("plant_step 1e-3 vs 1e-5, 1 s: max |dq| %.3g rad, task rms relative %.3g\n", coarse.q, coarse.rms);
-  EXPECT_GT(coarse.q, g.q);
+  EXPECT_GT(coarse.q, 100 * g.q);
 }
 
 }  // namespace

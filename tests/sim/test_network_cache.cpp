@@ -84,7 +84,8 @@ TEST(NetworkCache, AnyChangeOfTheKeyMisses) {
 }
 
 TEST(NetworkCache, RunsAgreeColdAndWarm) {
-  const auto s = snarc::test::paper_like(1.0);
+  auto s = snarc::test::paper_like(1.0);
+  s.final_window = 0.5;
   clear_network_cache();
   const auto cold = snarc::sim::simulate(s, 0);
   const auto warm = snarc::sim::simulate(s, 0);
@@ -98,7 +99,8 @@ TEST(NetworkCache, RunsAgreeColdAndWarm) {
 // The vector step runs the same closed loop: the task error agrees to a small fraction (the
 // encoder and PWM quantisation turn rounding differences into different counts now and then).
 TEST(VectorStepOption, ClosedLoopAgreesWithTheScalarStep) {
-  const auto s = snarc::test::paper_like(2.0);
+  auto s = snarc::test::paper_like(2.0);
+  s.final_window = 1.0;
   snarc::sim::RunOptions vec;
   vec.vector_step = true;
   const auto a = snarc::sim::simulate(s, 0);
