@@ -26,6 +26,9 @@ long allocations_for(double duration) {
 }  // namespace
 
 TEST(SimAllocation, NoAllocationPerSample) {
+  // The first run stores its network design in the construction cache (a few allocations
+  // once per process, sim/network_cache.hpp); both measured runs then reuse it.
+  (void)allocations_for(1.0);
   const long a = allocations_for(2.0), b = allocations_for(4.0);
   EXPECT_GT(a, 0);  // the counter sees the construction
   EXPECT_EQ(a, b) << "allocations grow with the number of samples";
