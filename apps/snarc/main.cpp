@@ -27,6 +27,14 @@ void add_sets(CLI::App* c, Options& o) {
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
 }
 
+// --series, --series-format, --series-precision (run and compare; checked in series_output.cpp).
+void add_series_options(CLI::App* c, Options& o) {
+  c->add_option("--series", o.series, "Series files: full, every=K (every K-th sample) or none (default full)");
+  c->add_option("--series-format", o.series_format, "Series file format: csv or csv.gz (default csv.gz)");
+  c->add_option("--series-precision", o.series_precision,
+                "Series digits: resolution (each column to its resolution, docs/outputs.md), exact, or 1..17 significant");
+}
+
 // What every study verb takes besides its own options.
 void add_study_options(CLI::App* c, Options& o) {
   c->add_option("--resume", o.resume_dir, "Continue the interrupted study whose output folder is DIR (same options)");
@@ -47,6 +55,7 @@ int dispatch(int argc, char** argv) {
   run->add_option("--model", o.model, "Build the scenario from this MJCF/URDF model alone (instead of a scenario file)");
   run->add_option("--max-output", o.max_output, "Refuse an -o output estimated above this many bytes (default 4e9)")
       ->check(CLI::PositiveNumber);
+  add_series_options(run, o);
   run->add_flag("--vector-step", o.vector_step, "Vectorised controller step (faster; within docs/performance.md's tolerance, not bit-equal)");
 
   auto* cmp = app.add_subcommand("compare", "Simulate every controller and compare (default: the built-in paper scenario)");
@@ -56,6 +65,7 @@ int dispatch(int argc, char** argv) {
   cmp->add_flag("--list", o.list, "List the built-in scenarios");
   cmp->add_option("--model", o.model, "Build the scenario from this MJCF/URDF model alone (instead of a scenario file)");
   cmp->add_option("--max-output", o.max_output, "As for run")->check(CLI::PositiveNumber);
+  add_series_options(cmp, o);
   cmp->add_flag("--vector-step", o.vector_step, "As for run");
 
   auto* show = app.add_subcommand("show", "Print the resolved scenario (every default filled in) as YAML");
@@ -93,8 +103,9 @@ int dispatch(int argc, char** argv) {
   sw->add_option("scenario", o.scenario, "Scenario YAML file (default: builtin:paper_scara)");
   sw->add_option("--grid", o.grids, "path=lo:hi:count, path=lo:hi:count:log or path=[v1,v2,...] (repeatable)")
       ->expected(1)
-      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)
-      ->required();
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  sw->add_option("--study", o.study, "Study file: scenario, overrides, named cells, grids, draws, comparison (docs/saturation-study.md)");
+  sw->add_flag("--quick", o.quick, "With --study: the study file's quick version (its `quick` section)");
   sw->add_option("--draws", o.draws, "Monte Carlo draws per cell (0 = the nominal scenario once)")
       ->capture_default_str()
       ->check(CLI::Range(0LL, 100000000LL));
@@ -140,6 +151,8 @@ int dispatch(int argc, char** argv) {
       std::cerr << "error: -o: the folder name is empty\n";
       return snarc::app::kBadInput;
     }
+  o.draws_given = sw->count("--draws") > 0;
+  o.seed_given = sw->count("--seed") > 0;
   snarc::app::set_max_output_bytes(o.max_output);
   if (!o.out_dir.empty() && !rec->parsed()) snarc::app::set_interrupt_note("nothing was written: " + o.out_dir + " is unchanged");
   if (rec->parsed()) return snarc::app::cmd_recover(o);
