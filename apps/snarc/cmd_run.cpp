@@ -106,6 +106,7 @@ int simulate_and_report(const sim::Scenario& s, const std::string& out_dir, cons
   opt.stop = &stop_flag();
   opt.record_series = false;
   opt.sink = &sink;
+  opt.vector_step = o.vector_step;
   const bool tty = isatty(2) != 0;
   if (tty) opt.progress = [](double f) { std::fprintf(stderr, "\rsimulating %3.0f%%", 100.0 * f); };
   std::vector<sim::RunResult> runs;

@@ -34,6 +34,7 @@ struct Options {
   std::vector<std::string> model_joints;  ///< --joints a,b,...: the model joints --model drives
   std::string resume_dir;             ///< montecarlo/sweep --resume DIR
   bool allow_divergence = false;      ///< montecarlo/sweep: failed runs exit 0, not 3
+  bool vector_step = false;           ///< run/compare: vectorised controller step (sim::RunOptions)
   std::vector<std::string> grids;     ///< sweep --grid path=spec
   long long draws = 0;                ///< sweep --draws per cell
   std::string heatmap;                ///< sweep --heatmap AXIS1,AXIS2,INDEX

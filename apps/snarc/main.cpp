@@ -57,6 +57,7 @@ int dispatch(int argc, char** argv) {
   run->add_option("--max-output", o.max_output, "Refuse an -o output estimated above this many bytes (default 4e9)")
       ->check(CLI::PositiveNumber);
   add_series_options(run, o);
+  run->add_flag("--vector-step", o.vector_step, "Vectorised controller step (faster; within docs/performance.md's tolerance, not bit-equal)");
 
   auto* cmp = app.add_subcommand("compare", "Simulate every controller and compare (default: the built-in paper scenario)");
   cmp->add_option("scenario", o.scenario, "Scenario YAML file (default: builtin:paper_scara)");
@@ -67,6 +68,7 @@ int dispatch(int argc, char** argv) {
   cmp->add_option("--joints", o.model_joints, "With --model: the joints to drive, in order (the others stay passive)")->delimiter(',');
   cmp->add_option("--max-output", o.max_output, "As for run")->check(CLI::PositiveNumber);
   add_series_options(cmp, o);
+  cmp->add_flag("--vector-step", o.vector_step, "As for run");
 
   auto* show = app.add_subcommand("show", "Print the resolved scenario (every default filled in) as YAML");
   show->add_option("scenario", o.scenario, "Scenario YAML file (default: builtin:paper_scara)");

@@ -25,6 +25,9 @@ struct RunOptions {
   /// When set, receives every sample as the run goes (series_sink.hpp), whether or not
   /// record_series also keeps them in RunResult::series. May be null.
   SeriesSink* sink = nullptr;
+  /// Run the paper's controller with the vectorised step (core/vector_step.hpp) instead of the
+  /// reference scalar step: same law, results within the documented tolerance, not bit-equal.
+  bool vector_step = false;
 };
 
 /// Checks that every part of the scenario can be built: plant, trajectory inside the
