@@ -33,16 +33,10 @@ def test_simulate_indices_equal_snarc_run(cli, tmp_path):
 
 def test_one_controller_and_series_equal_csv(cli, tmp_path, source_dir):
     path = os.path.join(source_dir, "scenarios", "paper_scara.yaml")
-<<<<<<< HEAD
-    # Plain CSV at full precision: the CLI's default is csv.gz at each column's resolution.
-    p, out = cli_run(cli, ["run", path, "--controller", "pd", "--series-format", "csv",
-                           "--series-precision", "exact", *sets_args(SETS)], tmp_path)
-=======
     # Plain CSV with shortest round-trip numbers: the text series_csv() gives (the CLI's
     # default is csv.gz at each column's resolution, docs/outputs.md).
     p, out = cli_run(cli, ["run", path, "--controller", "pd", "--series-format", "csv", "--series-precision", "exact",
                            *sets_args(SETS)], tmp_path)
->>>>>>> py
     assert p.returncode == 0, p.stderr
     r = snarc.simulate(snarc.load_scenario(path, SETS), "pd")
     assert [x.name for x in r] == ["pd"]

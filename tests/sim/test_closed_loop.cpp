@@ -78,7 +78,7 @@ TEST(ClosedLoop, DivergenceStopsTheRunWithWhenAndWhere) {
   const auto r = simulate(s, 0);
   EXPECT_FALSE(r.completed);
   EXPECT_NE(r.error.find("diverged at t = "), std::string::npos) << r.error;
-  EXPECT_NE(r.error.find("joint 0"), std::string::npos) << r.error;
+  EXPECT_NE(r.error.find("joint 1 q = "), std::string::npos) << r.error;  // joints count from 1
   EXPECT_LT(r.t_end, 5.0);
   EXPECT_EQ(r.series.t.size(), static_cast<std::size_t>(std::llround(r.t_end / s.sample_period)));
 }
@@ -89,7 +89,7 @@ TEST(ClosedLoop, BadSetupsAreRefusedWithAMessage) {
   s.controllers[0].snarc.w_bar = {9.0, 5.2};
   const std::string msg = snarc::sim::check_scenario(s);
   EXPECT_NE(msg.find("controllers[0] (eq29): certified bound"), std::string::npos) << msg;
-  EXPECT_NE(msg.find("joint 0"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("on joint 1 "), std::string::npos) << msg;  // joints count from 1
   EXPECT_THROW(simulate(s, 0), std::invalid_argument);
   s.controllers[0].snarc.allow_uncertified = true;
   EXPECT_EQ(snarc::sim::check_scenario(s), "");
