@@ -195,7 +195,7 @@ std::string detail::read_input_text(const std::string& path, const std::string& 
   // Only regular files: a FIFO would block, /dev/zero or /dev/urandom never end.
   if (fs::exists(path, ec) && !fs::is_regular_file(path, ec))
     throw ScenarioError(path, 0, 0, "", "", "", "is not a regular file (a FIFO, device or socket); " + what +
-                                                    "s are read from regular files only");
+                                                    " files are read from regular files only");
   const std::uintmax_t limit = max_input_bytes();
   std::ifstream in(path, std::ios::binary);
   if (!in) throw ScenarioError(path, 0, 0, "", "", "", "cannot open the " + what + " file (no such file or not readable)");
