@@ -74,7 +74,8 @@ void set_progress(studies::StudyOptions& opt, const std::string& verb, const std
   };
 }
 
-void print_summary(const std::string& verb, const std::string& unit, const studies::StudyOutcome& r, unsigned threads) {
+void print_summary(const std::string& verb, const std::string& unit, const studies::StudyOutcome& r) {
+  const unsigned threads = r.threads;
   if (isatty(2) != 0) std::fprintf(stderr, "\r%100s\r", "");
   std::fprintf(stderr, "%s: %zu of %zu %s in %.1f s (CPU %.1f s on rank 0; %zu rank%s x %u thread%s)%s, %zu failed\n",
                verb.c_str(), r.done, r.total, unit.c_str(), r.elapsed_s, r.cpu_s, r.ranks, r.ranks == 1 ? "" : "s",
@@ -103,7 +104,7 @@ studies::StudyOutcome run_study(const std::string& verb, const studies::StudyPla
     r = studies::run(plan, opt, sink);
   }
   set_interrupt_note(note);
-  if (r.root) print_summary(verb, "runs", r, static_cast<unsigned>(threads));
+  if (r.root) print_summary(verb, "runs", r);
   return r;
 }
 

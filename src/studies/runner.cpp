@@ -236,6 +236,7 @@ StudyOutcome run(const StudyPlan& plan, const StudyOptions& opt, Sink& sink) {
   out.ranks = static_cast<std::size_t>(mpi::size());
   const std::uint64_t hash = detail::fnv1a(plan.identity.data(), plan.identity.size());
   const unsigned threads = static_cast<unsigned>(std::min<std::size_t>(thread_count(opt), plan.items));
+  out.threads = threads;
 
 #if SNARC_HAS_MPI
   if (mpi::active() && !mpi::is_root()) {

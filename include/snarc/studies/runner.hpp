@@ -64,6 +64,7 @@ struct StudyOutcome {
   bool complete = false;     ///< every item folded
   std::size_t done = 0, resumed = 0, failed = 0, total = 0;
   std::size_t ranks = 1;     ///< MPI processes that took part
+  unsigned threads = 1;      ///< compute threads of this process (--threads 0 resolved to the cores)
   double elapsed_s = 0;      ///< wall time
   double cpu_s = 0;          ///< CPU time of this process (all threads)
 };
