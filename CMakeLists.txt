@@ -14,6 +14,20 @@ option(SNARC_WITH_MUJOCO "Build the MuJoCo plant backend when MuJoCo is found" O
 option(SNARC_BUILD_FUZZERS "Build libFuzzer targets (needs clang)" OFF)
 option(SNARC_BUILD_PYTHON "Build the Python module snarc (when pybind11 and Python3 are found)" ON)
 
+# Instruction set of the host build (the firmware is a project of its own, never affected).
+# Empty = the compiler's baseline (x86-64: SSE2), so that binaries run on any x86-64 machine.
+# x86-64-v3 adds AVX2/FMA for the vectorised controller step (--vector-step) and the plant
+# loops; GCC compiles ISO C++ with -ffp-contract=off, so no product-sum is fused and the
+# results stay those of the baseline build (docs/performance.md shows the check).
+set(SNARC_HOST_ARCH "" CACHE STRING "Host -march: empty (baseline), x86-64-v2, x86-64-v3, x86-64-v4 or native")
+set_property(CACHE SNARC_HOST_ARCH PROPERTY STRINGS "" x86-64-v2 x86-64-v3 x86-64-v4 native)
+if(SNARC_HOST_ARCH)
+  if(NOT SNARC_HOST_ARCH MATCHES "^(x86-64-v2|x86-64-v3|x86-64-v4|native)$")
+    message(FATAL_ERROR "SNARC_HOST_ARCH='${SNARC_HOST_ARCH}': allowed are empty, x86-64-v2, x86-64-v3, x86-64-v4, native")
+  endif()
+  add_compile_options(-march=${SNARC_HOST_ARCH})
+endif()
+
 include(cmake/SnarcWarnings.cmake)
 include(GNUInstallDirs)
 
