@@ -1,6 +1,6 @@
 // snarc montecarlo: every controller on N draws of the scenario's uncertainty, on the studies
 // engine (threads, MPI ranks under mpirun); prints the summary table, and with -o writes
-// montecarlo.json / .csv / .md and the resolved scenario. The CSV streams into DIR.partial
+// montecarlo.json / .csv / .md, report.html and the resolved scenario. The CSV streams into DIR.partial
 // beside the checkpoint while the study runs; nothing is held per draw in memory.
 #include <cstdio>
 #include <filesystem>
@@ -23,7 +23,8 @@ namespace snarc::app {
 
 namespace {
 
-const std::vector<std::string> kNames{"montecarlo.json", "montecarlo.csv", "montecarlo.md", "scenario.yaml"};
+const std::vector<std::string> kNames{"montecarlo.json", "montecarlo.csv", "montecarlo.md", "scenario.yaml",
+                                      "report.html"};
 
 }  // namespace
 
@@ -65,6 +66,7 @@ int cmd_montecarlo(const Options& o) {
     std::filesystem::rename(csv->path(), out.file("montecarlo.csv"));
     report::write_file_atomic(out.file("montecarlo.json"), report::montecarlo_json(s, res, o.seed));
     report::write_file_atomic(out.file("montecarlo.md"), table);
+    report::write_file_atomic(out.file("report.html"), report::montecarlo_html(s, res, o.seed));
     report::write_file_atomic(out.file("scenario.yaml"), yaml);
     out.commit();
     remove_partial(folders);

@@ -1,6 +1,6 @@
 // snarc sweep: the scenario over cartesian grids of `--set` paths (x optional Monte Carlo draws
 // per cell) on the studies engine; prints the table, and with -o writes sweep.csv / .json / .md,
-// the base scenario and heat maps of one index over two swept axes.
+// report.html, the base scenario and heat maps of one index over two swept axes.
 #include <iostream>
 #include <optional>
 #include <string>
@@ -23,7 +23,7 @@ namespace snarc::app {
 namespace {
 // The files a sweep writes (heat maps are heatmap_*.png / .svg, known to OutputDir).
 // With a paired comparison (a study file's `compare`) also compare.csv, compare.md, terms.csv.
-const std::vector<std::string> kSweepNames{"sweep.csv", "sweep.json", "sweep.md", "scenario.yaml",
+const std::vector<std::string> kSweepNames{"sweep.csv", "sweep.json", "sweep.md", "scenario.yaml", "report.html",
                                            "compare.csv", "compare.md", "terms.csv"};
 }  // namespace
 
@@ -88,10 +88,12 @@ int cmd_sweep(const Options& o) {
     report::write_file_atomic(out.file("sweep.json"), report::sweep_json(base, res));
     report::write_file_atomic(out.file("sweep.md"), table);
     report::write_file_atomic(out.file("scenario.yaml"), yaml);
+    report::FigureResult fig;
     if (want_heat) {
-      const report::FigureResult fig = report::sweep_heatmaps(out.path(), base, res, heat);
+      fig = report::sweep_heatmaps(out.path(), base, res, heat);
       if (!fig.message.empty()) std::cerr << "note: " << fig.message << "\n";
     }
+    report::write_file_atomic(out.file("report.html"), report::sweep_html(base, res, report::svg_figures(fig.files)));
     out.commit();
     remove_partial(folders);
   }

@@ -1,6 +1,6 @@
 // snarc tune SCENARIO|--model FILE -o DIR: tunes one snarc controller of the scenario (snarc::tune) and
-// writes tuned.yaml, history.csv, tune.json, table.md, indices.json, scenario.yaml (the input)
-// and convergence.png/.svg. A progress line on a terminal; only the summary otherwise. Ctrl-C
+// writes tuned.yaml, history.csv, tune.json, table.md, indices.json, scenario.yaml (the input),
+// convergence.png/.svg and report.html. A progress line on a terminal; only the summary otherwise. Ctrl-C
 // stops after the evaluation in progress, keeps the best and writes everything (exit 130);
 // --resume DIR continues from DIR/history.csv.
 #include "cmd_tune.hpp"
@@ -31,6 +31,10 @@
 namespace snarc::app {
 
 namespace {
+
+// The files a tuning output writes (checked against the folder before the search).
+const std::vector<std::string> kTuneNames{"scenario.yaml", "tuned.yaml", "history.csv", "tune.json", "table.md",
+                                          "indices.json", "report.html", "convergence.png", "convergence.svg"};
 
 [[noreturn]] void bad(const std::string& msg) { throw std::invalid_argument(msg); }
 
@@ -81,7 +85,7 @@ int run_tune(const TuneCli& c) {
   const std::string input_yaml = io::dump_scenario(s);
   const std::string fingerprint = tune_fingerprint(opt, input_yaml);
   if (resuming) opt.replay = tune::parse_history_csv(slurp(c.resume + "/history.csv"), fingerprint, s.joints());
-  OutputDir::check_target(out_dir);
+  OutputDir::check_target(out_dir, kTuneNames);
 
   opt.stop = &stop_flag();
   const bool tty = isatty(2) != 0;
@@ -106,7 +110,7 @@ int run_tune(const TuneCli& c) {
   const unsigned threads = opt.threads == 0 ? std::max(1u, std::thread::hardware_concurrency()) : opt.threads;
   const std::string table = report::tune_table(r.tuned, r);
   {
-    OutputDir out(out_dir);
+    OutputDir out(out_dir, kTuneNames);
     report::write_file_atomic(out.file("scenario.yaml"), input_yaml);
     report::write_file_atomic(out.file("tuned.yaml"), io::dump_scenario(r.tuned));
     report::write_file_atomic(out.file("history.csv"), tune::history_csv(r, fingerprint));
@@ -120,6 +124,7 @@ int run_tune(const TuneCli& c) {
     report::write_file_atomic(out.file("indices.json"), report::indices_json(one, {a, b}));
     const report::FigureResult fig = report::tune_convergence_figure(out.path(), r);
     if (!fig.made) std::cerr << "note: " << fig.message << "\n";
+    report::write_file_atomic(out.file("report.html"), report::tune_html(r, opt, report::svg_figures(fig.files)));
     out.commit();
   }
 
@@ -151,7 +156,7 @@ TuneCommand add_tune(CLI::App& app) {
   c.given = [s](const char* name) { return s->count(std::string("--") + name) > 0; };
   s->add_option("scenario", c.base.scenario, "Scenario YAML file (default: builtin:paper_scara)");
   s->add_option("--model", c.base.model, "Build the scenario from this MJCF/URDF model alone, as compare --model does");
-  s->add_option("-o,--out", c.base.out_dir, "Output folder: tuned.yaml, history.csv, tune.json, table.md, convergence.png");
+  s->add_option("-o,--out", c.base.out_dir, "Output folder: tuned.yaml, history.csv, tune.json, table.md, convergence.png, report.html");
   s->add_option("--set", c.base.sets, "Override a scenario value before validation (repeatable)")
       ->expected(1)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);

@@ -17,7 +17,11 @@ add_library(snarc_report STATIC
   figure_overlay.cpp
   figure_terms.cpp
   figures.cpp
+  html_page.cpp       # shared by the report.html pages
   html_report.cpp
+  montecarlo_html.cpp
+  sweep_html.cpp
+  tune_html.cpp
   tune_report.cpp
   stdout_table.cpp)
 add_library(snarc::report ALIAS snarc_report)

@@ -11,76 +11,22 @@
 #include <vector>
 
 #include "format.hpp"
+#include "html_page.hpp"
 #include "snarc/report/report.hpp"
 
 namespace snarc::report {
 
 namespace {
 
-// Text safe inside HTML elements and attribute values.
-std::string esc(std::string_view t) {
-  std::string out;
-  out.reserve(t.size());
-  for (const char c : t) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&#39;"; break;
-      default: out.push_back(c);
-    }
-  }
-  return out;
-}
+// The shared pieces of the report pages (html_page.hpp).
+using html::base64;
+using html::esc;
+using html::IndexDef;
+using html::joint_label;
+using html::kJointIndices;
+using html::num_cell;
 
-// RFC 4648 base64 (the figures travel as data: URIs, so their ids cannot clash in the page).
-std::string base64(std::string_view in) {
-  static constexpr char kAlphabet[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-  std::string out;
-  out.reserve((in.size() + 2) / 3 * 4);
-  std::size_t i = 0;
-  for (; i + 2 < in.size(); i += 3) {
-    const auto n = (static_cast<unsigned>(static_cast<unsigned char>(in[i])) << 16) |
-                   (static_cast<unsigned>(static_cast<unsigned char>(in[i + 1])) << 8) |
-                   static_cast<unsigned>(static_cast<unsigned char>(in[i + 2]));
-    out.push_back(kAlphabet[(n >> 18) & 63u]);
-    out.push_back(kAlphabet[(n >> 12) & 63u]);
-    out.push_back(kAlphabet[(n >> 6) & 63u]);
-    out.push_back(kAlphabet[n & 63u]);
-  }
-  if (i < in.size()) {
-    unsigned n = static_cast<unsigned>(static_cast<unsigned char>(in[i])) << 16;
-    if (i + 1 < in.size()) n |= static_cast<unsigned>(static_cast<unsigned char>(in[i + 1])) << 8;
-    out.push_back(kAlphabet[(n >> 18) & 63u]);
-    out.push_back(kAlphabet[(n >> 12) & 63u]);
-    out.push_back(i + 1 < in.size() ? kAlphabet[(n >> 6) & 63u] : '=');
-    out.push_back('=');
-  }
-  return out;
-}
-
-// One index of the per-joint tables: its key in indices.json, label, unit and definition.
-struct IndexDef {
-  const char* key;      ///< member of a joint object in indices.json
-  const char* label;    ///< column heading
-  double scale;         ///< display = value * scale
-  const char* unit;     ///< display unit ("u" = the command's unit)
-  const char* meaning;  ///< one-line definition (docs/outputs.md says the same)
-};
-
-constexpr IndexDef kJointIndices[] = {
-    {"rms_e", "rms(e)", 1e3, "mrad", "root mean square of the tracking error e_j = q_j - q_d,j over the run"},
-    {"rms_u", "rms(u)", 1.0, "u", "root mean square of the commanded control u_j over the run"},
-    {"e_M", "e_M", 1e3, "mrad", "largest |e_j| over the run (includes the initial offset)"},
-    {"e_f", "e_f", 1e3, "mrad", "largest |e_j| over the final window T_L"},
-    {"u_peak", "u_peak", 1.0, "u", "largest |u_j| commanded"},
-    {"u_peak_applied", "u_peak applied", 1.0, "u", "largest |u_j| applied, after the clamp and PWM"},
-    {"frac_at_limit", "at limit", 100.0, "%", "share of samples with |u_j applied| at the actuator limit"},
-    {"tv_per_s", "TV(u)/s", 1.0, "u/s", "total variation of u_cmd,j per second (smoothness)"},
-};
-
-// Accessor of a joint index by its key (kept next to the table above).
+// Accessor of a joint index by its key (the keys of html::kJointIndices).
 double joint_value(const sim::JointIndices& j, std::string_view key) {
   if (key == "rms_e") return j.rms_e;
   if (key == "rms_u") return j.rms_u;
@@ -90,49 +36,6 @@ double joint_value(const sim::JointIndices& j, std::string_view key) {
   if (key == "u_peak_applied") return j.u_peak_applied;
   if (key == "frac_at_limit") return j.frac_at_limit;
   return j.tv_per_s;
-}
-
-// A number cell: readable text, exact value and its JSON path as attributes.
-std::string num_cell(double v, double scale, const std::string& path) {
-  return "<td class=\"n\" data-path=\"" + esc(path) + "\" data-raw=\"" + detail::json_number(v) + "\">" +
-         esc(detail::readable(v * scale)) + "</td>";
-}
-
-// The joint's display name: the model's joint name when there is one, else "joint j".
-std::string joint_label(const sim::Scenario& s, std::size_t j) {
-  std::string name = "joint " + std::to_string(j + 1);
-  if (j < s.plant.joints.size() && !s.plant.joints[j].mujoco_joint.empty())
-    name += " (" + s.plant.joints[j].mujoco_joint + ")";
-  return name;
-}
-
-const char* kStyle =
-    "body{font-family:system-ui,sans-serif;margin:1.5em auto;max-width:1200px;padding:0 1em;color:#222}"
-    "table{border-collapse:collapse;margin:.5em 0 1.5em}th,td{border:1px solid #ccc;padding:.25em .5em}"
-    "th{background:#f3f3f3;text-align:left}td.n{text-align:right;font-variant-numeric:tabular-nums}"
-    "td.bad{background:#fde2e2}td.good{background:#e4f5e4}h2{border-bottom:1px solid #ddd;margin-top:1.5em}"
-    "figure{margin:1em 0}figure img{max-width:100%;border:1px solid #eee}figcaption{color:#555}"
-    "dt{font-weight:bold;margin-top:.4em}a{color:#0645ad}.grid{display:flex;flex-wrap:wrap;gap:0 2em}";
-
-// Scenario facts a reader needs to interpret the numbers.
-std::string summary_section(const sim::Scenario& s) {
-  std::ostringstream o;
-  const char* plant = s.plant.kind == sim::PlantKind::Scara2      ? "analytic SCARA (2-link, horizontal)"
-                      : s.plant.kind == sim::PlantKind::Vertical2 ? "analytic 2-link (vertical)"
-                                                                  : "MuJoCo model";
-  o << "<h2 id=\"scenario\">Scenario</h2>\n<table>\n";
-  o << "<tr><th>name</th><td>" << esc(s.name) << "</td></tr>\n";
-  if (!s.source.empty()) o << "<tr><th>file</th><td>" << esc(s.source) << "</td></tr>\n";
-  o << "<tr><th>plant</th><td>" << plant;
-  if (s.plant.kind == sim::PlantKind::Mujoco) o << ": " << esc(s.plant.model);
-  o << "</td></tr>\n";
-  o << "<tr><th>joints</th><td>" << s.joints() << "</td></tr>\n";
-  o << "<tr><th>command</th><td>" << (s.plant.motors_enabled ? "motor voltage (V)" : "joint torque (N m)") << "</td></tr>\n";
-  o << "<tr><th>sample period</th><td>" << esc(detail::readable(s.sample_period * 1e3)) << " ms</td></tr>\n";
-  o << "<tr><th>duration</th><td>" << esc(detail::readable(s.duration)) << " s (final window T_L "
-    << esc(detail::readable(s.final_window)) << " s)</td></tr>\n";
-  o << "<tr><th>seed</th><td>" << s.seed << "</td></tr>\n</table>\n";
-  return o.str();
 }
 
 // Per controller: certificate, bound against the limit per joint, safety counters, completion.
@@ -245,16 +148,15 @@ std::string definitions_section(const sim::Scenario& s) {
 // The page: header, scenario, certificates, indices, figures, definitions.
 std::string html_report(const sim::Scenario& s, const std::vector<sim::RunResult>& runs,
                         const std::vector<HtmlFigure>& figures) {
-  std::string out = "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>snarc: " + esc(s.name) +
-                    "</title>\n<style>" + kStyle + "</style>\n</head>\n<body>\n<h1>snarc: " + esc(s.name) + "</h1>\n";
+  std::string out = html::page_head("snarc: " + s.name);
   out += "<p><a href=\"#scenario\">scenario</a> · <a href=\"#certificate\">certificates</a> · <a href=\"#indices\">indices</a>"
          " · <a href=\"#figures\">figures</a> · <a href=\"#definitions\">definitions</a></p>\n";
-  out += summary_section(s);
+  out += html::scenario_section(s);
   out += certificate_section(s, runs);
   out += indices_section(s, runs);
   out += figures_section(figures);
   out += definitions_section(s);
-  out += "</body>\n</html>\n";
+  out += html::page_end();
   return out;
 }
 

@@ -52,11 +52,12 @@ void nominal(detail::JsonWriter& w, const char* k, const sim::RunResult& r) {
   w.key("certified_bound");
   w.number_array(r.certified_bound);
   w.member("clamp_count", r.clamp_count);
-  std::vector<double> ef, rms, em;
+  std::vector<double> ef, rms, em, ru;
   for (const auto& j : r.joints) {
     ef.push_back(j.e_f);
     rms.push_back(j.rms_e);
     em.push_back(j.e_M);
+    ru.push_back(j.rms_u);
   }
   w.key("e_f");
   w.number_array(ef);
@@ -64,18 +65,10 @@ void nominal(detail::JsonWriter& w, const char* k, const sim::RunResult& r) {
   w.number_array(rms);
   w.key("e_M");
   w.number_array(em);
+  w.key("rms_u");
+  w.number_array(ru);
   w.member("task_rms_mm", r.task_rms_mm);
   w.end_object();
-}
-
-const char* objective_name(tune::Objective o) {
-  switch (o) {
-    case tune::Objective::FinalError: return "e_f";
-    case tune::Objective::TaskRms: return "task_rms";
-    case tune::Objective::PeakAfter: return "e_M_after";
-    case tune::Objective::RmsU: return "rms_u";
-  }
-  return "?";
 }
 
 // A run whose joint indices are the mean (or worst) over draws, for the Table I layout.
@@ -101,6 +94,16 @@ sim::RunResult aggregated(const sim::RunResult& like, const tune::DrawStats& d, 
 }
 
 }  // namespace
+
+const char* objective_name(tune::Objective o) {
+  switch (o) {
+    case tune::Objective::FinalError: return "e_f";
+    case tune::Objective::TaskRms: return "task_rms";
+    case tune::Objective::PeakAfter: return "e_M_after";
+    case tune::Objective::RmsU: return "rms_u";
+  }
+  return "?";
+}
 
 std::string tune_json(const tune::TuneResult& r, const tune::TuneOptions& o, const std::string& fingerprint,
                       unsigned threads) {

@@ -36,7 +36,7 @@ TEST(CliMonteCarlo, IdenticalForAnyThreadCount) {
   // No progress on a non-terminal stderr: only the one summary line.
   EXPECT_EQ(one.err.rfind("montecarlo: 4 of 4 runs in ", 0), 0u) << one.err;
   EXPECT_EQ(lines(one.err), 1u) << one.err;
-  for (const char* f : {"montecarlo.json", "montecarlo.csv", "montecarlo.md", "scenario.yaml"}) {
+  for (const char* f : {"montecarlo.json", "montecarlo.csv", "montecarlo.md", "scenario.yaml", "report.html"}) {
     ASSERT_TRUE(fs::exists(dir / "one" / f)) << f;
     EXPECT_EQ(slurp(dir / "one" / f), slurp(dir / "two" / f)) << f;
   }

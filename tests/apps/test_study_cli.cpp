@@ -61,7 +61,7 @@ TEST(CliSweep, RowsPerCellAndControllerIdenticalForAnyThreadCount) {
   const auto two = run_cli("sweep" + kShort + kGrid + " --threads 2 -o two", dir);
   ASSERT_EQ(two.code, 0) << two.err;
   EXPECT_EQ(one.out, two.out);
-  for (const char* f : {"sweep.csv", "sweep.json", "sweep.md", "scenario.yaml"}) {
+  for (const char* f : {"sweep.csv", "sweep.json", "sweep.md", "scenario.yaml", "report.html"}) {
     ASSERT_TRUE(fs::exists(dir / "one" / f)) << f;
     EXPECT_EQ(slurp(dir / "one" / f), slurp(dir / "two" / f)) << f;
   }

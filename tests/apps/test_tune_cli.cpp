@@ -57,7 +57,8 @@ TEST(TuneCli, ShortRunWritesEverythingAndTunedScenarioRuns) {
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(r.err, "") << "nothing but the summary on a non-terminal";
   EXPECT_NE(r.out.find("Held-out draws"), std::string::npos);
-  for (const char* f : {"tuned.yaml", "history.csv", "tune.json", "table.md", "scenario.yaml", "indices.json"})
+  for (const char* f :
+       {"tuned.yaml", "history.csv", "tune.json", "table.md", "scenario.yaml", "indices.json", "report.html"})
     EXPECT_TRUE(fs::exists(d / "out" / f)) << f;
   const std::string h = slurp(d / "out" / "history.csv");
   EXPECT_EQ(std::count(h.begin(), h.end(), '\n'), 2 + 12);  // comment, header, 12 evaluations

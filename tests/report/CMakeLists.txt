@@ -22,3 +22,5 @@ target_include_directories(test_report_any_n PRIVATE ${PROJECT_SOURCE_DIR}/src/r
 # terms.png: the rms of the terms of (10) per snarc controller.
 snarc_add_test(test_report_terms SOURCES test_figure_terms.cpp LIBS snarc::report)
 target_include_directories(test_report_terms PRIVATE ${PROJECT_SOURCE_DIR}/src/report)
+# report.html of montecarlo, sweep and tune outputs against their JSON.
+snarc_add_test(test_report_study_html SOURCES test_study_html.cpp LIBS snarc::report)

@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
-"""report.html in headless Chromium: the page of a real `snarc compare` output loads from
-file:// with no console message, a screenshot is taken (PNG, expected size, not blank), and
-every number the page shows equals the value indices.json holds at its data-path.
+"""report.html in headless Chromium: the pages of real `snarc compare`, `montecarlo`, `sweep`
+and `tune` outputs load from file:// with no console message, a screenshot of each is taken
+(PNG, expected size, not blank), and every number a page shows equals the value its output's
+JSON (indices.json, montecarlo.json, sweep.json, tune.json) holds at its data-path.
 
 usage: html_in_chromium.py SNARC_BINARY WORK_DIR
 """
@@ -54,6 +55,49 @@ def at(doc, path):
     return v
 
 
+def load(folder, name):
+    with open(os.path.join(folder, name)) as f:
+        return json.load(f)
+
+
+def check_page(work, folder, json_name, min_numbers, min_figures):
+    """folder/report.html loads from file:// with no console message and nothing from outside,
+    every data-raw equals json_name at its data-path (at least min_numbers of them), it holds
+    min_figures inline SVG figures, and its screenshot has the window size and is not blank."""
+    page = os.path.join(folder, "report.html")
+    # One Chromium for both: the rendered DOM on stdout, the screenshot into shot.
+    shot = os.path.join(work, os.path.basename(folder) + ".png")
+    dom, console = chromium(work, "file://" + page, "--dump-dom", f"--window-size={WIDTH},{HEIGHT}",
+                            "--screenshot=" + shot)
+    if console:
+        sys.exit(f"FAIL: {page}: console messages:\n" + "\n".join(console))
+    cells = Cells()
+    cells.feed(dom)
+    if cells.urls:
+        sys.exit(f"FAIL: {page} loads outside resources: {cells.urls}")
+    doc = load(folder, json_name)
+    checked = 0
+    for path, raw in cells.cells:
+        want = at(doc, path)
+        got = None if raw == "null" else (raw == "true" if raw in ("true", "false") else float(raw))
+        if got != want:
+            sys.exit(f"FAIL: {page}: {path}: page {raw}, {json_name} {want}")
+        checked += 1
+    if checked < min_numbers:
+        sys.exit(f"FAIL: {page}: only {checked} numbers in the page (expected at least {min_numbers})")
+    if dom.count("data:image/svg+xml;base64,") < min_figures:
+        sys.exit(f"FAIL: {page}: fewer than {min_figures} figures in the page")
+
+    # Screenshot: a PNG of the window size that is not one flat colour.
+    import matplotlib.image  # Debian python3-matplotlib
+    img = matplotlib.image.imread(shot)
+    if img.shape[0] != HEIGHT or img.shape[1] != WIDTH:
+        sys.exit(f"FAIL: {page}: screenshot is {img.shape[1]}x{img.shape[0]}, expected {WIDTH}x{HEIGHT}")
+    if float(img[..., :3].std()) < 0.02:
+        sys.exit(f"FAIL: {page}: the screenshot is blank")
+    print(f"{page}: {checked} numbers equal {json_name}, no console message, screenshot {WIDTH}x{HEIGHT} ok")
+
+
 def main():
     snarc, work = sys.argv[1], sys.argv[2]
     shutil.rmtree(work, ignore_errors=True)
@@ -63,7 +107,8 @@ def main():
     bad = os.path.join(work, "bad.html")
     with open(bad, "w") as f:
         f.write("<html><body><script>undefined_function();</script></body></html>")
-    _, console = chromium(work, "file://" + bad, "--dump-dom")
+    _, console = chromium(work, "file://" + bad, "--dump-dom", f"--window-size={WIDTH},{HEIGHT}",
+                          "--screenshot=" + os.path.join(work, "bad.png"))
     if not console:
         sys.exit("FAIL: the console check does not see a script error on a bad page")
 
@@ -71,39 +116,29 @@ def main():
     out = os.path.join(work, "out")
     subprocess.run([snarc, "compare", "--set", "timing.duration=2", "--set", "timing.final_window=1", "-o", out],
                    check=True, stdout=subprocess.DEVNULL)
-    page = os.path.join(out, "report.html")
-    dom, console = chromium(work, "file://" + page, "--dump-dom")
-    if console:
-        sys.exit("FAIL: console messages:\n" + "\n".join(console))
-    cells = Cells()
-    cells.feed(dom)
-    if cells.urls:
-        sys.exit(f"FAIL: the page loads outside resources: {cells.urls}")
-    with open(os.path.join(out, "indices.json")) as f:
-        doc = json.load(f)
-    checked = 0
-    for path, raw in cells.cells:
-        want = at(doc, path)
-        got = None if raw == "null" else (raw == "true" if raw in ("true", "false") else float(raw))
-        if got != want:
-            sys.exit(f"FAIL: {path}: page {raw}, indices.json {want}")
-        checked += 1
-    joints = len(doc["controllers"][0]["joints"])
-    if checked < 8 * joints * len(doc["controllers"]):
-        sys.exit(f"FAIL: only {checked} numbers in the page")
-    if dom.count("data:image/svg+xml;base64,") < len(doc["controllers"]) + 1:
-        sys.exit("FAIL: the figures are not in the page")
+    doc = load(out, "indices.json")
+    joints, controllers = len(doc["controllers"][0]["joints"]), len(doc["controllers"])
+    check_page(work, out, "indices.json", 8 * joints * controllers, controllers + 1)
 
-    # Screenshot: a PNG of the window size that is not one flat colour.
-    shot = os.path.join(work, "report.png")
-    chromium(work, "file://" + page, f"--window-size={WIDTH},{HEIGHT}", "--screenshot=" + shot)
-    import matplotlib.image  # Debian python3-matplotlib
-    img = matplotlib.image.imread(shot)
-    if img.shape[0] != HEIGHT or img.shape[1] != WIDTH:
-        sys.exit(f"FAIL: screenshot is {img.shape[1]}x{img.shape[0]}, expected {WIDTH}x{HEIGHT}")
-    if float(img[..., :3].std()) < 0.02:
-        sys.exit("FAIL: the screenshot is blank")
-    print(f"report.html: {checked} numbers equal indices.json, no console message, screenshot {WIDTH}x{HEIGHT} ok")
+    # The study outputs, each from a short real run: Monte Carlo, a 2 x 2 sweep, a tune.
+    short = ["--set", "timing.duration=0.5", "--set", "timing.final_window=0.2"]
+    mc = os.path.join(work, "mc")
+    subprocess.run([snarc, "montecarlo", "--runs", "4", *short, "--set", "uncertainty.mass=0.2", "-o", mc],
+                   check=True, stdout=subprocess.DEVNULL)
+    doc = load(mc, "montecarlo.json")
+    check_page(work, mc, "montecarlo.json", 25 * joints * len(doc["controllers"]), 0)
+    sweep = os.path.join(work, "sweep")
+    subprocess.run([snarc, "sweep", *short, "--grid", "trajectory.omega=[0.5,1]", "--grid",
+                    "plant.joints[0].motor.u_max=[24,30]", "-o", sweep], check=True, stdout=subprocess.DEVNULL)
+    doc = load(sweep, "sweep.json")
+    heatmaps = len([f for f in os.listdir(sweep) if f.startswith("heatmap_") and f.endswith(".svg")])
+    if heatmaps == 0:
+        sys.exit("FAIL: the sweep drew no heat map")
+    check_page(work, sweep, "sweep.json", 5 * joints * len(doc["rows"]), heatmaps)
+    tune = os.path.join(work, "tune")
+    subprocess.run([snarc, "tune", *short, "--evals", "4", "--draws", "1", "--holdout", "1", "--threads", "1",
+                    "-o", tune], check=True, stdout=subprocess.DEVNULL)
+    check_page(work, tune, "tune.json", 4 * 2 * joints * 2 + 3 * 4 * joints, 1)
 
 
 if __name__ == "__main__":

@@ -2,34 +2,14 @@
 // names are escaped; the page needs nothing outside itself.
 #include <gtest/gtest.h>
 
-#include <regex>
 #include <string>
 #include <vector>
 
-#include "mini_json.hpp"
+#include "html_cells.hpp"
 #include "snarc/report/report.hpp"
 #include "synthetic_run.hpp"
 
 namespace {
-
-using snarc::test::Json;
-
-// The value at a dotted path ("controllers.0.joints.1.e_f") of a parsed document.
-const Json& at(const Json& root, const std::string& path) {
-  const Json* v = &root;
-  std::size_t start = 0;
-  while (start <= path.size()) {
-    const std::size_t dot = path.find('.', start);
-    const std::string part = path.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
-    if (v->kind == Json::Kind::Array)
-      v = &(*v)[static_cast<std::size_t>(std::stoul(part))];
-    else
-      v = &(*v)[part];
-    if (dot == std::string::npos) break;
-    start = dot + 1;
-  }
-  return *v;
-}
 
 // Six joints, three controllers, one baseline without a certificate.
 struct HtmlReport : ::testing::Test {
@@ -46,22 +26,7 @@ struct HtmlReport : ::testing::Test {
 
 TEST_F(HtmlReport, EveryNumberEqualsIndicesJson) {
   const std::string page = snarc::report::html_report(s, runs, {});
-  const Json doc = snarc::test::JsonParser(snarc::report::indices_json(s, runs)).parse();
-  const std::regex cell("data-path=\"([^\"]+)\" data-raw=\"([^\"]*)\"");
-  std::size_t checked = 0;
-  for (auto it = std::sregex_iterator(page.begin(), page.end(), cell); it != std::sregex_iterator(); ++it) {
-    const std::string path = (*it)[1], raw = (*it)[2];
-    const Json& v = at(doc, path);
-    if (v.kind == Json::Kind::Bool) {
-      EXPECT_EQ(raw, v.b ? "true" : "false") << path;
-    } else if (v.kind == Json::Kind::Null) {
-      EXPECT_EQ(raw, "null") << path;  // an unbounded certificate
-    } else {
-      ASSERT_EQ(v.kind, Json::Kind::Number) << path;
-      EXPECT_EQ(std::stod(raw), v.number) << path;
-    }
-    ++checked;
-  }
+  const std::size_t checked = snarc::test::expect_cells_equal_json(page, snarc::report::indices_json(s, runs));
   // 8 indices x 2 joints x 3 runs, task 3 x 3, bounds 2 x 2, certified 2, clamps/rejected/t_end 3 x 3.
   EXPECT_EQ(checked, 48u + 9u + 4u + 2u + 9u);
 }

@@ -29,4 +29,11 @@ void append_montecarlo_csv_row(std::string& out, std::size_t run, const std::str
 /// median, p95 and worst; then runs at the limit and diverged runs per controller.
 std::string montecarlo_table(const sim::Scenario& s, const sim::MonteCarloResult& r, std::uint64_t seed);
 
+/// report.html: one self-contained page (as html_report): the scenario, the study (runs, seed,
+/// uncertainty ranges), one table per index with the statistics over the runs (mean, std,
+/// median, p95, worst) per controller and joint, the runs per controller (at limit, diverged,
+/// non-finite, unbuildable, failed verdict) and the definitions. Each number carries data-path
+/// (its place in montecarlo.json, e.g. "controllers.0.joints.1.e_f.p95") and data-raw.
+std::string montecarlo_html(const sim::Scenario& s, const sim::MonteCarloResult& r, std::uint64_t seed);
+
 }  // namespace snarc::report

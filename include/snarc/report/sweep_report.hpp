@@ -28,6 +28,12 @@ std::string sweep_json(const sim::Scenario& base, const sim::SweepResult& r);
 /// Markdown: heading, the axes, one row per cell and controller with the mean of each index.
 std::string sweep_table(const sim::Scenario& base, const sim::SweepResult& r);
 
+/// report.html: one self-contained page (as html_report): the base scenario, the axes, one
+/// table per index with a row per cell and controller (means; p95 and worst with draws > 1),
+/// the runs and failures per cell, the heat maps inline (SVG) and the definitions. Each number
+/// carries data-path (its place in sweep.json) and data-raw (its exact value there).
+std::string sweep_html(const sim::Scenario& base, const sim::SweepResult& r, const std::vector<HtmlFigure>& heatmaps);
+
 /// A heat map request: axes by path, index as "<name>_j<J>" (e.g. "e_f_j1"; mean over draws).
 struct HeatmapSpec {
   std::string x, y, index;

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "snarc/report/report.hpp"
 #include "snarc/tune/tune.hpp"
@@ -14,6 +15,16 @@ namespace snarc::report {
 /// the best objective after each evaluation. `threads` is the count actually used.
 std::string tune_json(const tune::TuneResult& r, const tune::TuneOptions& o, const std::string& fingerprint,
                       unsigned threads);
+
+/// The objective as tune.json names it: "e_f", "task_rms", "e_M_after", "rms_u".
+const char* objective_name(tune::Objective o);
+
+/// report.html: one self-contained page (as html_report): the scenario, the search (objective,
+/// evaluations, rejected and why, stop reason), start and tuned in the Table I layout (nominal,
+/// search draws, held-out draws), the certificate and budget of the tuned controller, every
+/// variable's start and tuned value, the figures inline (convergence.svg) and the definitions.
+/// Each number carries data-path (its place in tune.json) and data-raw (its exact value there).
+std::string tune_html(const tune::TuneResult& r, const tune::TuneOptions& o, const std::vector<HtmlFigure>& figures);
 
 /// Markdown: the nominal runs of start and tuned as in Table I, then the same layout for the
 /// search draws (mean) and held-out draws (mean and worst), then the best values.
