@@ -42,7 +42,16 @@ struct Toy {
 
 struct Diff {
   double fast = 0, flt = 0;
+  // Largest |r_hat - r_hat_double| and |qhat_dot - qhat_dot_double| (rad/s): fast, float.
+  double r_fast = 0, r_flt = 0, qhd_fast = 0, qhd_flt = 0;
 };
+
+/// Documented bound on the fixed-point signal path's r_hat and qhat_dot against double in the
+/// closed loops below (rad/s), and on their ratio to the exact float controller's error (both
+/// are dominated by the float rounding of the observer states); fixed_signals.hpp gives the
+/// per-step budget.
+constexpr double kSignalTolerance = 1e-4;
+constexpr double kSignalRatioToFloat = 1.5;
 
 // 20 s closed loop driven by the exact double controller; the fast and the exact float
 // controllers get the same (float-rounded) inputs. Returns the largest |u - u_double|.
@@ -74,6 +83,16 @@ Diff closed_loop_difference(float sup_scale = 1.0f) {
     EXPECT_EQ(exact.step(static_cast<float>(t), 1e-3f, dv(q), dv(a), dv(b), dv(c), u), Status::Ok);
     EXPECT_EQ(flt.step(static_cast<float>(t), 1e-3f, q, a, b, c, ux), Status::Ok);
     EXPECT_EQ(fast.step(static_cast<float>(t), 1e-3f, q, a, b, c, uf), Status::Ok);
+    {
+      const auto tf = fast.terms(), tx = flt.terms();
+      const auto& te = exact.terms();
+      for (std::size_t i = 0; i < 2; ++i) {
+        d.r_fast = std::max(d.r_fast, std::fabs(static_cast<double>(tf.r_hat[i]) - te.r_hat[i]));
+        d.r_flt = std::max(d.r_flt, std::fabs(static_cast<double>(tx.r_hat[i]) - te.r_hat[i]));
+        d.qhd_fast = std::max(d.qhd_fast, std::fabs(static_cast<double>(tf.q_hat_dot[i]) - te.q_hat_dot[i]));
+        d.qhd_flt = std::max(d.qhd_flt, std::fabs(static_cast<double>(tx.q_hat_dot[i]) - te.q_hat_dot[i]));
+      }
+    }
     // The network term within its part of the certificate (what the cap is for).
     for (std::size_t i = 0; i < 2; ++i) EXPECT_LE(std::fabs(fast.terms().u_network[i]), fast.certificate().network[i]);
     for (int i = 0; i < 2; ++i) {
@@ -99,6 +118,13 @@ Diff closed_loop_difference(float sup_scale = 1.0f) {
     EXPECT_NEAR(tf.sigma_norm, te.sigma_norm, 1e-5);
   }
   EXPECT_EQ(fast.gain_clip_count(), 0u);
+  // Every step of these loops lies in the fixed-point envelope.
+  EXPECT_TRUE(fast.fixed_enabled());
+  EXPECT_EQ(fast.fixed_steps(), fast.steps());
+  EXPECT_LE(d.r_fast, kSignalTolerance);
+  EXPECT_LE(d.qhd_fast, kSignalTolerance);
+  EXPECT_LE(d.r_fast, kSignalRatioToFloat * d.r_flt);
+  EXPECT_LE(d.qhd_fast, kSignalRatioToFloat * d.qhd_flt);
   EXPECT_EQ(fast.clamp_count(), exact.state().clamp_count);
   EXPECT_EQ(fast.sigma_cap_count(), exact.state().sigma_cap_count);
   if (sup_scale < 1.0f) {
@@ -115,6 +141,9 @@ TEST(FastController, ClosedLoopMatchesExactDouble) {
   const Diff d64 = closed_loop_difference<64>();
   std::printf("max |u - u_double| (V), 20 s loop: fast %.3g %.3g %.3g, exact float %.3g %.3g %.3g (L = 16, 32, 64)\n",
               d16.fast, d32.fast, d64.fast, d16.flt, d32.flt, d64.flt);
+  std::printf("max |r_hat - double| (rad/s): fast %.3g %.3g %.3g, float %.3g %.3g %.3g; qhat_dot: fast %.3g %.3g %.3g, float %.3g %.3g %.3g\n",
+              d16.r_fast, d32.r_fast, d64.r_fast, d16.r_flt, d32.r_flt, d64.r_flt, d16.qhd_fast, d32.qhd_fast,
+              d64.qhd_fast, d16.qhd_flt, d32.qhd_flt, d64.qhd_flt);
   EXPECT_LE(d16.fast, kOutputTolerance);
   EXPECT_LE(d32.fast, kOutputTolerance);
   EXPECT_LE(d64.fast, kOutputTolerance);
@@ -165,6 +194,62 @@ TEST(FastController, RandomInputsMatchExactDouble) {
               static_cast<unsigned long long>(n));
   EXPECT_LE(worst, kOutputTolerance);
   EXPECT_EQ(fast.gain_clip_count(), 0u);
+}
+
+// Samples on both sides of the fixed-point envelope (|q|, |q_d| < 8 rad, |qd_d| < 64 rad/s):
+// the reference shifted by up to 9.5 rad and, in a quarter of the blocks, its rate scaled by
+// 80, so that the controller switches between the fixed-point and the float signal paths with
+// the same state; every output against Controller<double>.
+TEST(FastController, EnvelopeCrossingMatchesExactDouble) {
+  const auto pf = snarc::test::fast::trajectory_params<32>();
+  core::Controller<double, 2, 32> exact;
+  core::Controller<float, 2, 32> flt;
+  static core::fast::Controller<2, 32> fast;
+  ASSERT_EQ(exact.configure(snarc::test::fast::to_double(pf)), Status::Ok);
+  ASSERT_EQ(flt.configure(pf), Status::Ok);
+  ASSERT_EQ(fast.configure(pf), Status::Ok);
+  ASSERT_TRUE(fast.fixed_enabled());
+  std::mt19937_64 g(snarc::test::config().seed);
+  double worst = 0, worst_flt = 0, t = 0, off = 0, rate = 1;
+  std::uint64_t fixed = 0, total = 0;
+  const std::uint64_t n = snarc::test::cases(40000);
+  for (std::uint64_t k = 0; k < n; ++k) {
+    if (k % 500 == 0) {
+      fixed += fast.fixed_steps();
+      total += fast.steps();
+      off = uniform(g, -9.5, 9.5);
+      rate = g() % 4 == 0 ? 80.0 : 1.0;
+      const auto r0 = snarc::test::fast::ref(t);
+      const Vec<float, 2> q0{static_cast<float>(r0.q[0] + off), static_cast<float>(r0.q[1] + off)};
+      exact.reset(dv(q0));
+      flt.reset(q0);
+      fast.reset(q0);
+    }
+    t += 1e-3;
+    const auto r = snarc::test::fast::ref(t);
+    const Vec<double, 2> qd{r.q[0] + off, r.q[1] + off}, qdv{r.qd[0] * rate, r.qd[1] * rate};
+    Vec<float, 2> q{};
+    for (std::size_t i = 0; i < 2; ++i)
+      q[i] = static_cast<float>(exact.state().observer.q_hat[i] + uniform(g, -0.01, 0.01));
+    Vec<double, 2> u{};
+    Vec<float, 2> uf{}, ux{};
+    ASSERT_EQ(exact.step(static_cast<float>(t), 1e-3f, dv(q), dv(fv(qd)), dv(fv(qdv)), dv(fv(r.qdd)), u), Status::Ok);
+    ASSERT_EQ(flt.step(static_cast<float>(t), 1e-3f, q, fv(qd), fv(qdv), fv(r.qdd), ux), Status::Ok);
+    ASSERT_EQ(fast.step(static_cast<float>(t), 1e-3f, q, fv(qd), fv(qdv), fv(r.qdd), uf), Status::Ok);
+    for (int i = 0; i < 2; ++i) {
+      worst = std::max(worst, std::fabs(static_cast<double>(uf[i]) - u[i]));
+      worst_flt = std::max(worst_flt, std::fabs(static_cast<double>(ux[i]) - u[i]));
+    }
+  }
+  fixed += fast.fixed_steps();
+  total += fast.steps();
+  std::printf("envelope crossing: max |u - u_double| = %.3g V (exact float %.3g V), %llu of %llu steps in fixed point\n",
+              worst, worst_flt, static_cast<unsigned long long>(fixed), static_cast<unsigned long long>(total));
+  // Far from 0 (|q| up to 9.5 rad) float rounding alone gives several 1e-4 V: the bound is the
+  // exact float controller's error plus the documented tolerance.
+  EXPECT_LE(worst, worst_flt + kOutputTolerance);
+  EXPECT_GT(fixed, total / 5);
+  EXPECT_LT(fixed, total - total / 5);
 }
 
 // Bad samples give the exact controller's status and output (hold, then zero).

@@ -130,3 +130,60 @@ TEST(FastFixed, ConversionsRoundAndSaturate) {
   EXPECT_EQ(fx::to_fixed(NAN, 10, 100), 0);
   EXPECT_EQ(fx::to_fixed(-INFINITY, 10, 100), -100);
 }
+
+// Gain (a float constant between two Q formats): round(x c 2^(fout - fin)) within half a unit
+// (plus c's exactly represented mantissa: none), clamped to the limit; the zero gain for 0,
+// negative, subnormal and NaN constants; `big` gains saturate any x != 0.
+TEST(FastFixed, GainIsRoundedProduct) {
+  std::mt19937_64 g(snarc::test::config().seed);
+  const std::uint64_t n = snarc::test::cases(400000);
+  double worst = 0;
+  for (std::uint64_t k = 0; k < n; ++k) {
+    const int fin = static_cast<int>(g() % 40), fout = static_cast<int>(g() % 40);
+    const auto c = static_cast<float>(std::pow(10.0, snarc::test::uniform(g, -12, 12)));
+    const auto x = static_cast<std::int32_t>(static_cast<std::int64_t>(g() % 0xFFFFFFFFu) - 0x7FFFFFFF);
+    const fx::Gain gn = fx::Gain::from(c, fin, fout);
+    const std::int64_t lim = std::int64_t{1} << 30;
+    const std::int64_t y = gn.apply(x, lim);
+    const double exact = static_cast<double>(x) * static_cast<double>(c) * std::ldexp(1.0, fout - fin);
+    const double want = std::fmax(-0x1p30, std::fmin(0x1p30, exact));
+    ASSERT_LE(std::fabs(static_cast<double>(y)), 0x1p30);
+    if (!gn.big) {
+      const double err = std::fabs(static_cast<double>(y) - want);
+      worst = std::fmax(worst, err);
+      ASSERT_LE(err, 0.5 + 1e-15 * std::fabs(want)) << c << " " << x << " " << fin << " " << fout;
+    } else {
+      ASSERT_GE(std::fabs(exact), 0x1p30 * std::fabs(static_cast<double>(x)) * (1 - 1e-9));
+      ASSERT_EQ(y, x > 0 ? lim : (x < 0 ? -lim : 0));
+    }
+  }
+  std::printf("Gain: max |error| = %.3g units over %llu cases\n", worst, static_cast<unsigned long long>(n));
+  for (float c : {0.0f, -1.0f, 1e-40f, NAN, -INFINITY}) EXPECT_EQ(fx::Gain::from(c, 20, 20).apply(12345, 1 << 30), 0) << c;
+  EXPECT_TRUE(fx::Gain::from(INFINITY, 0, 0).big);
+  EXPECT_EQ(fx::Gain::from(1.0f, 0, 40).apply(-3, 1 << 30), -(std::int64_t{1} << 30));
+}
+
+// to_float_even rounds as float arithmetic (to nearest, ties to even; the exact double of
+// v 2^-frac converted by the hardware), to_fixed64 is exact for a float on the grid and
+// rounds to nearest otherwise.
+TEST(FastFixed, EvenRoundingAndWideConversion) {
+  std::mt19937_64 g(snarc::test::config().seed);
+  const std::uint64_t n = snarc::test::cases(400000);
+  for (std::uint64_t k = 0; k < n; ++k) {
+    const int bits = 1 + static_cast<int>(g() % 52);  // |v| < 2^52: exact in double
+    auto v = static_cast<std::int64_t>(g() >> (64 - bits));
+    if (k % 3 == 0) v |= 1;                     // many ties: ...1 below the float's last bit
+    if (g() & 1) v = -v;
+    const int frac = static_cast<int>(g() % 60);
+    const float want = static_cast<float>(std::ldexp(static_cast<double>(v), -frac));
+    ASSERT_EQ(fx::bits(fx::to_float_even(v, frac)), fx::bits(v == 0 ? 0.0f : want)) << v << " " << frac;
+    const float x = static_cast<float>(snarc::test::uniform(g, -15.9, 15.9));
+    const int f = 20 + static_cast<int>(g() % 38);
+    const std::int64_t q = fx::to_fixed64(x, f);
+    ASSERT_LE(std::fabs(static_cast<double>(q) - std::ldexp(static_cast<double>(x), f)), 0.5) << x << " " << f;
+  }
+  EXPECT_EQ(fx::to_float_even(3, 1), 1.5f);
+  EXPECT_EQ(fx::to_float_even((std::int64_t{1} << 25) + 2, 0), 33554432.0f);  // tie to even (down)
+  EXPECT_EQ(fx::to_float_even((std::int64_t{1} << 25) + 6, 0), 33554440.0f);  // tie to even (up)
+  EXPECT_EQ(fx::to_fixed64(1e-40f, 40), 0);
+}

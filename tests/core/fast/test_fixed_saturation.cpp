@@ -95,3 +95,46 @@ TEST(FastSaturation, LinearZoneIsExactAndSpecialValuesPass) {
     prev = y;
   }
 }
+
+// The fixed-input forms used by the fixed-point signal path (fixed_signals.hpp): value_q on
+// Q26 angles (every 97th unit up to 4 (L + 9 w), both signs) within the bound plus one unit of
+// Q26, |s| <= M; value_frac on its own Q(frac) input within the bound. Saturations with
+// M 2^26 >= 2^30 are refused by set_input_format (the controller then stays in float).
+TEST(FastSaturation, FixedInputFormsWithinTheirBounds) {
+  const core::Saturation<float> cases[] = {
+      sat(SaturationKind::LinearTanh, 0.1f, 0.05f), sat(SaturationKind::LinearTanh, 6.0f, 4.8f),
+      sat(SaturationKind::Tanh, 1.0f, 0.5f),        sat(SaturationKind::LinearTanh, 2.0f, 1.998f),
+      sat(SaturationKind::LinearTanh, 3.0f, 3e-6f), sat(SaturationKind::LinearTanh, 1e-6f, 4e-7f),
+      sat(SaturationKind::Tanh, 24.0f, 0.5f),       sat(SaturationKind::LinearTanh, 1e4f, 7e3f)};
+  for (const auto& s : cases) {
+    FastSaturation f = FastSaturation::from(s);
+    core::Saturation<double> d{s.kind, static_cast<double>(s.M), static_cast<double>(s.L)};
+    const double M = static_cast<double>(s.M);
+    const bool ok = f.set_input_format(26);
+    EXPECT_EQ(ok, std::ldexp(M, 26) < 0x1p30) << s.M;
+    if (ok) {
+      const double top = s.kind == SaturationKind::LinearTanh ? d.L + 9.0 * (M - d.L) : 9.0 * M;
+      const auto hi = static_cast<std::int64_t>(std::fmin(std::ldexp(4.0 * top, 26), 0x1p30));
+      double worst = 0;
+      for (std::int64_t x = 0; x <= hi; x += 1 + hi / 2000003) {
+        const auto xq = static_cast<std::int32_t>(x);
+        const std::int32_t y = f.value_q(xq);
+        const double err = std::fabs(std::ldexp(y, -26) - d.value(std::ldexp(static_cast<double>(x), -26)));
+        worst = std::fmax(worst, err);
+        ASSERT_LE(std::ldexp(y, -26), M) << x;
+        ASSERT_EQ(f.value_q(-xq), -y) << x;
+      }
+      EXPECT_LE(worst, kSaturationRelError * M + 0x1p-26) << s.M;
+      std::printf("value_q   M %-8g max |error| = %.3g (bound %.3g)\n", M, worst, kSaturationRelError * M + 0x1p-26);
+    }
+    const std::int64_t tq = f.top_q();
+    double worst = 0;
+    for (std::int64_t x = -tq - 1000; x <= tq + 1000; x += 1 + tq / 1000003) {
+      const float y = f.value_frac(x);
+      worst = std::fmax(worst, std::fabs(static_cast<double>(y) - d.value(std::ldexp(static_cast<double>(x), -f.frac))));
+      ASSERT_LE(std::fabs(y), s.M) << x;
+    }
+    EXPECT_LE(worst, kSaturationRelError * M) << s.M;
+    std::printf("value_frac M %-8g max |error| / M = %.3g (bound %.3g)\n", M, worst / M, kSaturationRelError);
+  }
+}

@@ -9,7 +9,10 @@
 //     term is tanh_fast (|error| <= 1.2e-7), gamma_d's exp is exp_neg_fast, sqrt is sqrt_fast
 //     (1 ulp); divisions by constants are multiplications by reciprocals; float sums are
 //     regrouped (float rounding differs);
-//   - the rest (observer, errors, feedback, alpha_hat) is float, as in the exact controller;
+//   - observer, errors, feedback, the W_hat gain and the robust term's tanh argument are fixed
+//     point (FixedSignals: Q26 angles, Q(fv) rates) for samples inside its envelope (|q|, |q_d|,
+//     |z| < 8 rad, |qd_d|, |kd Lambda int s(z)| < 16 rad/s), float as in the exact controller
+//     outside it; alpha_hat and the sum of the three terms are float;
 //   - a W_hat update larger than twice the bound in one step (|Ts Gamma_i r_i| > 2 wbar_i) is
 //     clipped to it (counted in gain_clip_count()); the row-ball projection rounds inwards by
 //     <= 2^-20 relative (the exact controller by 4 eps); the sigma cap engages <= 2^-20 early
@@ -31,6 +34,7 @@
 #include "snarc/core/fast/fixed.hpp"
 #include "snarc/core/fast/fixed_rbf.hpp"
 #include "snarc/core/fast/fixed_saturation.hpp"
+#include "snarc/core/fast/fixed_signals.hpp"
 #include "snarc/core/status.hpp"
 #include "snarc/core/types.hpp"
 
@@ -92,6 +96,7 @@ class Controller {
     cap2_low_ = static_cast<float>(c2 * (1.0 - 0x1p-20));
     cap1_low_ = static_cast<float>(c1 * (1.0 - 0x1p-20));
     cert_ = p.certificate();
+    (void)fs_.configure(p, esat_, csat_, k1_diag_);
     configured_ = true;
     return Status::Ok;
   }
@@ -107,7 +112,8 @@ class Controller {
     has_t_last_ = false;
     u_last_ = filled<float, N>(0.0f);
     bad_in_row_ = 0;
-    steps_ = rejected_ = clamp_count_ = sigma_cap_count_ = gain_clip_count_ = 0;
+    steps_ = rejected_ = clamp_count_ = sigma_cap_count_ = gain_clip_count_ = fixed_steps_ = 0;
+    tm_fixed_ = false;
     n_active_ = 0;
     sigma_scale_ = 1.0f;
     tm_ = StepTerms<float, N>{};
@@ -143,10 +149,122 @@ class Controller {
         ts_kdl_[i] = ts * kd_lambda_[i];
       }
       ts_ga_ = ts * gamma_alpha_;
+      if (fs_.enabled) fs_.set_ts(ts, kd_lambda_, gw_to_fix_);
+    }
+    const bool fixed = fs_.enabled && fs_.inside(q, q_d, qd_d, z, kint_);
+    tm_fixed_ = fixed;
+    const std::int32_t glim = std::int32_t{1} << (kWq + 3);  // |Ts Gamma_i r_i| <= 2 wbar_i
+    std::array<std::int32_t, N> G{};
+    Vec<float, N> s_z{}, qhd{}, q_hat_next{}, kint_next{};
+    if (fixed) {
+      // Fixed point (FixedSignals): observer, errors, r_hat, feedback, G and the next state.
+      ++fixed_steps_;
+      for (std::size_t i = 0; i < N; ++i) {
+        const auto j = fs_.run(i, q[i], q_d[i], qd_d[i], z[i], q_hat_[i], kint_[i], esat_[i], csat_[i], glim);
+        tm_.u_feedback[i] = j.u_feedback;
+        G[i] = j.G;
+        q_hat_next[i] = j.q_hat;
+        kint_next[i] = j.kint;
+        tm_.z[i] = z[i];
+        tm_.q_hat[i] = q_hat_[i];
+      }
+    } else {
+      float_signals(q, q_d, qd_d, z, s_z, qhd);
+      for (std::size_t i = 0; i < N; ++i) G[i] = fx::to_fixed(tm_.r_hat[i] * ts_gw_[i], 2, glim);
     }
 
-    // Observer (15)-(16), tracking error, r_hat (13) and v = qd_o - qd_r.
-    Vec<float, N> s_z{}, qhd{}, v{};
+    // Network term -W_hat sigma(x_d): fixed-point sigma of the non-negligible neurons, capped.
+    std::uint64_t s1 = 0, s2 = 0;
+    n_active_ = rbf_.evaluate(q_d, qd_d, qdd_d, active_.data(), sigma_.data(), s1, s2);
+    // Above a certified sup (2-norm or 1-norm), sigma is scaled by c < 1: applied to the
+    // output and to the update gains, W_hat (c sigma) = c (W_hat sigma), not per neuron.
+    const bool capped = s2 > cap2_q_ || s1 > cap1_q_;
+    sigma_scale_ = capped ? sigma_scale(s1, s2) : 1.0f;
+    const std::int32_t cq = capped ? fx::to_fixed(sigma_scale_, 30, 1 << 30) : 0;
+    if (capped) ++sigma_cap_count_;
+    // G_i = Ts Gamma_i r_i in Q(kWq + 2) of the bound (clipped at twice the bound); then one
+    // pass over the active neurons: y = W_hat sigma with the old W_hat, and the Euler step (11).
+    for (std::size_t i = 0; i < N; ++i) {
+      if (G[i] == glim || G[i] == -glim) ++gain_clip_count_;
+      if (capped) G[i] = static_cast<std::int32_t>((static_cast<std::int64_t>(G[i]) * cq) >> 30);
+    }
+    std::array<std::int64_t, N> y{};
+    network_and_update(G, y);
+    for (std::size_t i = 0; i < N; ++i) {
+      const float scale = capped ? ws_scale_[i] * sigma_scale_ : ws_scale_[i];
+      tm_.u_network[i] = -(fx::to_float_signed(y[i], kWq + 30) * scale);
+    }
+
+    // Robust term -alpha_hat tanh(nu alpha_hat r_hat / gamma_d(t)) of (10).
+    float nu_inv_gamma = nu_inv_gamma0_;
+    if (gamma_varies_) {
+      const float tt = static_cast<std::int32_t>(fx::bits(t)) > 0 ? t : 0.0f;
+      tm_.gamma_d = gamma_d_.gamma_inf + (gamma_d_.gamma0 - gamma_d_.gamma_inf) * exp_neg_fast(tt * inv_tau_);
+      nu_inv_gamma = nu_ / tm_.gamma_d;
+    } else {
+      tm_.gamma_d = gamma_d_.gamma0;
+    }
+    const float k_rob = alpha_ * nu_inv_gamma;
+    if (fixed) {
+      const fx::Gain kr = fx::Gain::from(k_rob, fs_.fv, 26);
+      for (std::size_t i = 0; i < N; ++i) {
+        const float th = fx::to_float(fs_.tanh_abs_r(i, kr), 30);
+        tm_.u_robust[i] = fs_.r[i] < 0 ? alpha_ * th : -(alpha_ * th);
+      }
+    } else {
+      for (std::size_t i = 0; i < N; ++i) tm_.u_robust[i] = -alpha_ * tanh_fast(k_rob * tm_.r_hat[i]);
+    }
+
+    // Sum (10), then the safety clamp to the actuator limit.
+    for (std::size_t i = 0; i < N; ++i) {
+      float ui = tm_.u_feedback[i] + tm_.u_network[i] + tm_.u_robust[i];
+      tm_.u_unclamped[i] = ui;
+      if ((fx::bits(ui) & 0x7FFFFFFFu) > out_lim_bits_[i]) {
+        const float lim = out_lim_[i];
+        ui = (fx::bits(ui) & 0x7FFFFFFFu) > 0x7F800000u ? 0.0f : ((fx::bits(ui) >> 31) != 0u ? -lim : lim);
+        ++clamp_count_;
+      }
+      u[i] = ui;
+    }
+    u_last_ = u;
+
+    // Adaptation (11)-(12): fixed-point Euler update of the active columns, exact row norms,
+    // projection; alpha_hat in float.
+    // (W_hat was stepped with the network term above.)
+    float r_norm2 = 0.0f;
+    if (fixed) {
+      r_norm2 = fx::to_float(fs_.r_norm2(), 2 * fs_.fv - 2);
+    } else {
+      r_norm2 = tm_.r_hat[0] * tm_.r_hat[0];
+      for (std::size_t i = 1; i < N; ++i) r_norm2 += tm_.r_hat[i] * tm_.r_hat[i];
+    }
+    project();
+    const float an = alpha_ + ts_ga_ * sqrt_fast(r_norm2);
+    const std::uint32_t ab = fx::bits(an);  // projection onto [0, alpha_bar] on the bits
+    alpha_ = (ab >> 31) != 0u || ab > 0x7F800000u ? 0.0f : (ab > fx::bits(alpha_bar_) ? alpha_bar_ : an);
+    tm_.alpha_hat = alpha_;
+
+    // Observer states to the next sample.
+    if (fixed) {
+      q_hat_ = q_hat_next;
+      kint_ = kint_next;
+    } else {
+      for (std::size_t i = 0; i < N; ++i) {
+        q_hat_[i] += ts * qhd[i];
+        kint_[i] += ts_kdl_[i] * s_z[i];
+      }
+    }
+    t_last_ = t;
+    has_t_last_ = true;
+    ++steps_;
+    return Status::Ok;
+  }
+
+  // Float path (outside FixedSignals' envelope): observer (15)-(16), tracking error, r_hat
+  // (13), v = qd_o - qd_r and the feedback term of (10), as the exact controller.
+  void float_signals(const Vec<float, N>& q, const Vec<float, N>& q_d, const Vec<float, N>& qd_d,
+                     const Vec<float, N>& z, Vec<float, N>& s_z, Vec<float, N>& qhd) {
+    Vec<float, N> v{};
     for (std::size_t i = 0; i < N; ++i) {
       s_z[i] = esat_[i].value(z[i]);
       // dq = qhat_dot - qd_d = kd Lambda int s(z) + Lambda s(z) + kd z, by (15)-(16);
@@ -174,81 +292,18 @@ class Controller {
       tm_.u_feedback[i] = -csat_[i].value(k1v);
     }
 
-    // Network term -W_hat sigma(x_d): fixed-point sigma of the non-negligible neurons, capped.
-    std::uint64_t s1 = 0, s2 = 0;
-    n_active_ = rbf_.evaluate(q_d, qd_d, qdd_d, active_.data(), sigma_.data(), s1, s2);
-    // Above a certified sup (2-norm or 1-norm), sigma is scaled by c < 1: applied to the
-    // output and to the update gains, W_hat (c sigma) = c (W_hat sigma), not per neuron.
-    const bool capped = s2 > cap2_q_ || s1 > cap1_q_;
-    sigma_scale_ = capped ? sigma_scale(s1, s2) : 1.0f;
-    const std::int32_t cq = capped ? fx::to_fixed(sigma_scale_, 30, 1 << 30) : 0;
-    if (capped) ++sigma_cap_count_;
-    // G_i = Ts Gamma_i r_i in Q(kWq + 2) of the bound (clipped at twice the bound); then one
-    // pass over the active neurons: y = W_hat sigma with the old W_hat, and the Euler step (11).
-    std::array<std::int32_t, N> G{};
-    for (std::size_t i = 0; i < N; ++i) {
-      const std::int32_t glim = std::int32_t{1} << (kWq + 3);  // |Ts Gamma_i r_i| <= 2 wbar_i
-      G[i] = fx::to_fixed(tm_.r_hat[i] * ts_gw_[i], 2, glim);
-      if (G[i] == glim || G[i] == -glim) ++gain_clip_count_;
-      if (capped) G[i] = static_cast<std::int32_t>((static_cast<std::int64_t>(G[i]) * cq) >> 30);
-    }
-    std::array<std::int64_t, N> y{};
-    network_and_update(G, y);
-    for (std::size_t i = 0; i < N; ++i) {
-      const float scale = capped ? ws_scale_[i] * sigma_scale_ : ws_scale_[i];
-      tm_.u_network[i] = -(fx::to_float_signed(y[i], kWq + 30) * scale);
-    }
-
-    // Robust term -alpha_hat tanh(nu alpha_hat r_hat / gamma_d(t)) of (10).
-    float nu_inv_gamma = nu_inv_gamma0_;
-    if (gamma_varies_) {
-      const float tt = static_cast<std::int32_t>(fx::bits(t)) > 0 ? t : 0.0f;
-      tm_.gamma_d = gamma_d_.gamma_inf + (gamma_d_.gamma0 - gamma_d_.gamma_inf) * exp_neg_fast(tt * inv_tau_);
-      nu_inv_gamma = nu_ / tm_.gamma_d;
-    } else {
-      tm_.gamma_d = gamma_d_.gamma0;
-    }
-    const float k_rob = alpha_ * nu_inv_gamma;
-    for (std::size_t i = 0; i < N; ++i) tm_.u_robust[i] = -alpha_ * tanh_fast(k_rob * tm_.r_hat[i]);
-
-    // Sum (10), then the safety clamp to the actuator limit.
-    for (std::size_t i = 0; i < N; ++i) {
-      float ui = tm_.u_feedback[i] + tm_.u_network[i] + tm_.u_robust[i];
-      tm_.u_unclamped[i] = ui;
-      if ((fx::bits(ui) & 0x7FFFFFFFu) > out_lim_bits_[i]) {
-        const float lim = out_lim_[i];
-        ui = (fx::bits(ui) & 0x7FFFFFFFu) > 0x7F800000u ? 0.0f : ((fx::bits(ui) >> 31) != 0u ? -lim : lim);
-        ++clamp_count_;
-      }
-      u[i] = ui;
-    }
-    u_last_ = u;
-
-    // Adaptation (11)-(12): fixed-point Euler update of the active columns, exact row norms,
-    // projection; alpha_hat in float.
-    // (W_hat was stepped with the network term above.)
-    float r_norm2 = tm_.r_hat[0] * tm_.r_hat[0];
-    for (std::size_t i = 1; i < N; ++i) r_norm2 += tm_.r_hat[i] * tm_.r_hat[i];
-    project();
-    const float an = alpha_ + ts_ga_ * sqrt_fast(r_norm2);
-    const std::uint32_t ab = fx::bits(an);  // projection onto [0, alpha_bar] on the bits
-    alpha_ = (ab >> 31) != 0u || ab > 0x7F800000u ? 0.0f : (ab > fx::bits(alpha_bar_) ? alpha_bar_ : an);
-    tm_.alpha_hat = alpha_;
-
-    // Observer states to the next sample.
-    for (std::size_t i = 0; i < N; ++i) {
-      q_hat_[i] += ts * qhd[i];
-      kint_[i] += ts_kdl_[i] * s_z[i];
-    }
-    t_last_ = t;
-    has_t_last_ = true;
-    ++steps_;
-    return Status::Ok;
   }
 
   /// Signals of the last step; w_row_norm and sigma_norm are computed here, not in step().
   StepTerms<float, N> terms() const {
     StepTerms<float, N> t = tm_;
+    if (tm_fixed_) {
+      for (std::size_t i = 0; i < N; ++i) {
+        t.e[i] = fx::to_float_signed(fs_.e[i], FixedSignals<N>::kQa);
+        t.r_hat[i] = fx::to_float_signed(fs_.r[i], fs_.fv);
+        t.q_hat_dot[i] = fx::to_float_signed(fs_.qhd[i], fs_.fv);
+      }
+    }
     for (std::size_t i = 0; i < N; ++i)
       t.w_row_norm[i] = std::sqrt(fx::to_float(row_norm2(i), 2 * kWq)) * ws_scale_[i];
     t.sigma_norm = sigma_scale_ * std::sqrt(fx::to_float(FixedRbf<N, L>::sum2(active_.data(), sigma_.data(), n_active_), 30));
@@ -266,6 +321,11 @@ class Controller {
   std::uint64_t clamp_count() const { return clamp_count_; }
   std::uint64_t sigma_cap_count() const { return sigma_cap_count_; }
   std::uint64_t gain_clip_count() const { return gain_clip_count_; }
+  /// Steps computed by the fixed-point signal path (FixedSignals); the others in float.
+  std::uint64_t fixed_steps() const { return fixed_steps_; }
+  /// Whether the fixed-point signal path is enabled for these parameters, and its rate format.
+  bool fixed_enabled() const { return fs_.enabled; }
+  int rate_frac() const { return fs_.fv; }
   /// Neurons evaluated in the last step (the others had sigma < 2^-31).
   std::size_t active_count() const { return n_active_; }
   const FixedRbf<N, L>& rbf() const { return rbf_; }
@@ -431,6 +491,9 @@ class Controller {
   bool has_t_last_ = false;
   std::uint32_t bad_in_row_ = 0;
   std::uint64_t steps_ = 0, rejected_ = 0, clamp_count_ = 0, sigma_cap_count_ = 0, gain_clip_count_ = 0;
+  std::uint64_t fixed_steps_ = 0;
+  FixedSignals<N> fs_{};
+  bool tm_fixed_ = false;  ///< the last step's e, r_hat, qhat_dot are in fs_
   std::array<std::uint32_t, L> sigma_{};
   std::array<std::uint16_t, L> active_{};
   std::size_t n_active_ = 0;

@@ -10,6 +10,8 @@
 //   exp_neg_fast(a):  |exp_neg_fast(a) - e^-a| <= kExpNegAbsError = 1.2e-7 for a >= 0.
 //   sqrt_fast(x):     relative error <= kSqrtRelError = 1.2e-7 (1 float ulp) for x >= 0.
 //   rsqrt_fast(x), recip_fast(x): relative error <= 1.2e-7 (1 float ulp) for normal x.
+//   Gain::apply:      within half a unit of the exact product (the constant's mantissa is exact).
+//   to_float_even:    as float arithmetic (nearest, ties to even); to_fixed64: nearest.
 #pragma once
 
 #include <bit>
@@ -71,6 +73,20 @@ constexpr std::int32_t to_fixed(float x, int frac, std::int32_t lim) {
   return (b >> 31) != 0u ? -static_cast<std::int32_t>(a) : static_cast<std::int32_t>(a);
 }
 
+/// x 2^frac rounded (half away from zero) to int64, for finite x with |x| 2^frac < 2^62 and
+/// frac - 150 + (x's exponent field) <= 38; subnormals give 0.
+constexpr std::int64_t to_fixed64(float x, int frac) {
+  const std::uint32_t b = bits(x);
+  const int e = static_cast<int>((b >> 23) & 0xFFu);
+  if (e == 0) return 0;
+  const std::uint64_t m = (b & 0x7FFFFFu) | 0x800000u;
+  const int sh = e - 150 + frac;
+  std::uint64_t a = 0;
+  if (sh >= 0) a = m << sh;
+  else if (sh > -25) a = ((m >> (-sh - 1)) + 1u) >> 1;
+  return (b >> 31) != 0u ? -static_cast<std::int64_t>(a) : static_cast<std::int64_t>(a);
+}
+
 /// v 2^-frac as a float, rounded to nearest (ties away); v 2^-frac must be a normal float.
 constexpr float to_float(std::uint64_t v, int frac) {
   if (v == 0u) return 0.0f;
@@ -90,11 +106,77 @@ constexpr float to_float(std::uint64_t v, int frac) {
   return from_bits((e << 23) | (m & 0x7FFFFFu));
 }
 
+/// v 2^-frac rounded to nearest with ties to even, as float arithmetic rounds (to_float rounds
+/// ties away from zero, which would bias a state rounded every step); v 2^-frac normal or 0.
+constexpr float to_float_even(std::int64_t v, int frac) {
+  if (v == 0) return 0.0f;
+  const std::uint64_t a = v < 0 ? 0u - static_cast<std::uint64_t>(v) : static_cast<std::uint64_t>(v);
+  int top = 63 - std::countl_zero(a);
+  std::uint32_t m = 0;
+  if (top > 23) {
+    const int s = top - 23;
+    const std::uint64_t rem = a & ((std::uint64_t{1} << s) - 1u), half = std::uint64_t{1} << (s - 1);
+    m = static_cast<std::uint32_t>(a >> s);
+    if (rem > half || (rem == half && (m & 1u) != 0u)) ++m;
+    if ((m >> 24) != 0u) {
+      m >>= 1;
+      ++top;
+    }
+  } else {
+    m = static_cast<std::uint32_t>(a) << (23 - top);
+  }
+  const auto e = static_cast<std::uint32_t>(top - frac + 127);
+  return from_bits((v < 0 ? 0x80000000u : 0u) | (e << 23) | (m & 0x7FFFFFu));
+}
+
 /// Signed form of to_float.
 constexpr float to_float_signed(std::int64_t v, int frac) {
   const float a = to_float(v < 0 ? 0u - static_cast<std::uint64_t>(v) : static_cast<std::uint64_t>(v), frac);
   return v < 0 ? -a : a;
 }
+
+/// A constant c >= 0 between two fixed-point formats: x in Q(fin) times c gives round(x m 2^-s)
+/// in Q(fout), m in [2^30, 2^31) (c's 24-bit mantissa, exact), one 32x32->64 multiply. `big`:
+/// c 2^(fout - fin) >= 2^30, so any x != 0 saturates a limit <= 2^30.
+struct Gain {
+  std::int32_t m = 0;
+  int s = 1;
+  bool big = false;
+
+  /// From a float c >= 0 (0, subnormal, negative or NaN: the zero gain; +inf: big).
+  static constexpr Gain from(float c, int fin, int fout) {
+    const std::uint32_t b = bits(c);
+    const int e = static_cast<int>(b >> 23);  // sign bit set gives e > 255
+    Gain g;
+    if (e == 0xFF) {
+      g.big = (b & 0x7FFFFFu) == 0u;
+      return g;
+    }
+    if (e == 0 || e > 0xFF) return g;
+    const int sh = 157 - e + fin - fout;  // c 2^(fout - fin) = m 2^-sh
+    if (sh > 62) return g;                // |x m| < 2^62: rounds to 0
+    if (sh < 1) {
+      g.big = true;
+      return g;
+    }
+    g.m = static_cast<std::int32_t>(((b & 0x7FFFFFu) | 0x800000u) << 7);
+    g.s = sh;
+    return g;
+  }
+
+  /// round(x c 2^(fout - fin)) (ties up) for a gain that is not big, unclamped: for products
+  /// whose range the caller has bounded (no saturation needed).
+  constexpr std::int64_t apply_exact(std::int32_t x) const {
+    return (static_cast<std::int64_t>(x) * m + (std::int64_t{1} << (s - 1))) >> s;
+  }
+
+  /// round(x c 2^(fout - fin)) (ties up) clamped to [-lim, lim]; lim <= 2^62, and <= 2^30 if big.
+  constexpr std::int64_t apply(std::int32_t x, std::int64_t lim) const {
+    if (big) return x > 0 ? lim : (x < 0 ? -lim : 0);
+    const std::int64_t v = (static_cast<std::int64_t>(x) * m + (std::int64_t{1} << (s - 1))) >> s;
+    return v > lim ? lim : (v < -lim ? -lim : v);
+  }
+};
 
 /// 2^-x in Q30 for x = b 2^-24 >= 0: 2^-i by a shift, 2^-j/32 from the table, 2^-r
 /// (r < 1/32) by a cubic Taylor polynomial (remainder <= (ln2/32)^4/24 = 9.2e-9 relative).

@@ -35,6 +35,11 @@ struct FastSaturation {
   std::int32_t Lq = 0, Wq = 0, Mq = 0;  ///< round(L 2^f), round(w 2^f), floor(M 2^f)
   std::uint32_t mul = 0;       ///< (|x| 2^f - Lq) mul >> shift = (|x| - L) / w in Q26
   int shift = 0;
+  float Lf = 0.0f;             ///< L
+  // value_q's input format Q(fin): frac - fin, and L (floor), L + 9 w (ceil, <= 2^31), M (floor).
+  int fin_shift = 0;
+  std::uint32_t l_in = 0, top_in = 0;
+  std::int32_t m_in = 0;
 
   /// Constants for `s` (a validated saturation: M > 0, 0 <= L < M for (29)).
   static FastSaturation from(const Saturation<float>& s) {
@@ -44,6 +49,7 @@ struct FastSaturation {
     if (s.kind == SaturationKind::Identity) return f;
     const double M = static_cast<double>(s.M);
     const double L = s.kind == SaturationKind::LinearTanh ? static_cast<double>(s.L) : 0.0;
+    f.Lf = static_cast<float>(L);
     const double w = M - L;
     f.l_bits = fx::bits(static_cast<float>(L));
     const double top = L + 9.0 * w;
@@ -72,12 +78,59 @@ struct FastSaturation {
     const std::uint32_t b = fx::bits(x), ax = b & 0x7FFFFFFFu;
     if (ax <= l_bits) return x;
     if (ax >= top_bits) return ax > 0x7F800000u ? x : fx::from_bits((b & 0x80000000u) | m_bits);
-    // |x| >= L rounds to at least Lq, so d >= 0; t < 9.01 2^26.
-    const auto d = static_cast<std::uint32_t>(fx::to_fixed(fx::from_bits(ax), frac, 0x7FFFFFFF) - Lq);
-    const auto t = static_cast<std::uint32_t>((static_cast<std::uint64_t>(d) * mul) >> shift);
-    std::int64_t r = Lq + static_cast<std::int64_t>((static_cast<std::uint64_t>(static_cast<std::uint32_t>(Wq)) * fx::tanh_q26(t)) >> 30);
-    if (r > Mq) r = Mq;
-    return fx::from_bits((b & 0x80000000u) | fx::bits(fx::to_float(static_cast<std::uint64_t>(r), frac)));
+    // |x| >= L rounds to at least Lq.
+    const auto a = static_cast<std::uint32_t>(fx::to_fixed(fx::from_bits(ax), frac, 0x7FFFFFFF));
+    return fx::from_bits((b & 0x80000000u) | fx::bits(fx::to_float(branch_q(a), frac)));
+  }
+
+  /// |s| in Q(frac) for a = |x| 2^frac in [Lq, Lq + 9 Wq] (L + w tanh((|x| - L)/w), capped).
+  std::uint32_t branch_q(std::uint32_t a) const {
+    const std::uint32_t d = a > static_cast<std::uint32_t>(Lq) ? a - static_cast<std::uint32_t>(Lq) : 0u;
+    const auto t = static_cast<std::uint32_t>((static_cast<std::uint64_t>(d) * mul) >> shift);  // < 9.01 2^26
+    const std::uint64_t r = static_cast<std::uint64_t>(Lq) + ((static_cast<std::uint64_t>(static_cast<std::uint32_t>(Wq)) * fx::tanh_q26(t)) >> 30);
+    return r > static_cast<std::uint64_t>(Mq) ? static_cast<std::uint32_t>(Mq) : static_cast<std::uint32_t>(r);
+  }
+
+  /// Bound of the fixed input of value_frac: round((L + 9 w) 2^frac) (<= 2^30 + 10).
+  std::int64_t top_q() const { return static_cast<std::int64_t>(Lq) + 9 * static_cast<std::int64_t>(Wq); }
+
+  /// s(x) as a float for x given in Q(frac), |x| <= top_q() (a bounded kind): no float input.
+  float value_frac(std::int64_t x) const {
+    const std::uint64_t ax = x < 0 ? 0u - static_cast<std::uint64_t>(x) : static_cast<std::uint64_t>(x);
+    float r = 0.0f;
+    if (ax <= static_cast<std::uint64_t>(Lq)) return fx::to_float_signed(x, frac);
+    if (ax >= static_cast<std::uint64_t>(top_q())) r = M;
+    else r = fx::to_float(branch_q(static_cast<std::uint32_t>(ax)), frac);
+    return x < 0 ? -r : r;
+  }
+
+  /// The constants of value_q for inputs in Q(fin); false (not supported) when M 2^fin >= 2^30
+  /// or |frac - fin| > 30.
+  bool set_input_format(int fin) {
+    fin_shift = frac - fin;
+    if (kind == SaturationKind::Identity) return true;
+    const double md = static_cast<double>(M), ld = static_cast<double>(Lf);
+    if (std::ldexp(md, fin) >= 0x1p30 || fin_shift > 30 || fin_shift < -30) return false;
+    l_in = static_cast<std::uint32_t>(std::floor(std::ldexp(ld, fin)));
+    const double top = std::ceil(std::ldexp(ld + 9.0 * (md - ld), fin));
+    top_in = top >= 0x1p31 ? 0x80000000u : static_cast<std::uint32_t>(top);
+    m_in = static_cast<std::int32_t>(std::floor(std::ldexp(md, fin)));
+    return true;
+  }
+
+  /// s(x) for x in Q(fin) (|x| <= 2^30), the result in Q(fin); set_input_format(fin) first.
+  std::int32_t value_q(std::int32_t x) const {
+    if (kind == SaturationKind::Identity) return x;
+    const std::uint32_t ax = x < 0 ? 0u - static_cast<std::uint32_t>(x) : static_cast<std::uint32_t>(x);
+    if (ax <= l_in) return x;
+    std::int32_t r = m_in;
+    if (ax < top_in) {
+      // |x| to Q(frac) (below L + 9 w, so < 2^30), the branch, back to Q(fin) rounded.
+      const std::uint32_t a = fin_shift >= 0 ? ax << fin_shift : (ax + ((1u << -fin_shift) >> 1)) >> -fin_shift;
+      const std::uint32_t s = branch_q(a);
+      r = static_cast<std::int32_t>(fin_shift >= 0 ? (s + ((1u << fin_shift) >> 1)) >> fin_shift : s << -fin_shift);
+    }
+    return x < 0 ? -r : r;
   }
 };
 
