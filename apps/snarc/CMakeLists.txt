@@ -26,6 +26,7 @@ add_executable(snarc
   cmd_recover.cpp
   bundled.cpp
   series_output.cpp
+  series_text.cpp  # one series value as text
   cmd_pil.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/builtin_scenarios.cpp)
 target_include_directories(snarc PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -35,13 +35,16 @@ std::vector<std::string> output_names(const sim::Scenario& s, const SeriesOption
   return n;
 }
 
-int stage_and_commit(OutputDir& out, const sim::Scenario& s, const std::vector<sim::RunResult>& runs);
+int stage_and_commit(OutputDir& out, const sim::Scenario& s, const std::vector<sim::RunResult>& runs,
+                     report::FigureDrawer& figures);
 
-// Every other output file into the staging folder (the series are there already), then into
-// place. Returns an exit code; the message says which output the folder holds.
-int write_outputs(OutputDir& out, const sim::Scenario& s, const std::vector<sim::RunResult>& runs) {
+// Every other output file into the staging folder (the series are there already, the figures
+// of the runs begun), then into place. Returns an exit code; the message says which output
+// the folder holds.
+int write_outputs(OutputDir& out, const sim::Scenario& s, const std::vector<sim::RunResult>& runs,
+                  report::FigureDrawer& figures) {
   try {
-    return stage_and_commit(out, s, runs);
+    return stage_and_commit(out, s, runs, figures);
   } catch (const std::exception& e) {
     // Before the commit point nothing in dir changed; commit's own errors say where things are.
     if (out.committing()) throw;
@@ -49,15 +52,17 @@ int write_outputs(OutputDir& out, const sim::Scenario& s, const std::vector<sim:
   }
 }
 
-int stage_and_commit(OutputDir& out, const sim::Scenario& s, const std::vector<sim::RunResult>& runs) {
+int stage_and_commit(OutputDir& out, const sim::Scenario& s, const std::vector<sim::RunResult>& runs,
+                     report::FigureDrawer& figures) {
   const std::string& dir = out.target();
   out.write("indices.json", report::indices_json(s, runs));
   out.write("table.md", report::markdown_table(s, runs));
   out.write("scenario.yaml", io::dump_scenario(s));
   // The series were streamed into the staging folder during the run (SeriesOutput); the
-  // runs hold only their decimated copies, which the figures and report.html draw.
+  // runs hold only their decimated copies, which the figures and report.html draw. Each run's
+  // figure was begun when the run ended; now the overlay, and wait for all.
   // Figures: a missing plotting tool is a stated skip; a failed figure is an error.
-  const report::FigureResult fig = report::make_figures(out.path(), s, runs);
+  const report::FigureResult fig = figures.finish(runs);
   const bool figure_interrupted = fig.signal == SIGINT || fig.signal == SIGTERM;
   if (stop_flag().load() || figure_interrupted) {
     const int sig = stop_flag().load() ? stop_signal() : fig.signal;
@@ -101,7 +106,16 @@ int simulate_and_report(const sim::Scenario& s, const std::string& out_dir, cons
     if (!out) out = std::make_unique<OutputDir>(out_dir, names);
     return out->path();
   };
-  SeriesOutput sink(s, so, out_dir.empty() ? std::function<std::string()>() : std::function<std::string()>(staging));
+  // Each run's figure is drawn into the staging folder as soon as the run ends, while the next
+  // one simulates (declared after `out`: gone, its gnuplot processes waited for, before it).
+  std::unique_ptr<report::FigureDrawer> figures;
+  std::function<void(const sim::RunResult&)> draw;
+  if (!out_dir.empty())
+    draw = [&](const sim::RunResult& r) {
+      if (!figures) figures = std::make_unique<report::FigureDrawer>(staging(), s);
+      figures->add(r);
+    };
+  SeriesOutput sink(s, so, out_dir.empty() ? std::function<std::string()>() : std::function<std::string()>(staging), draw);
   sim::RunOptions opt;
   opt.stop = &stop_flag();
   opt.record_series = false;
@@ -131,7 +145,8 @@ int simulate_and_report(const sim::Scenario& s, const std::string& out_dir, cons
   std::cout << report::stdout_table(s, runs) << std::flush;
   if (!out_dir.empty()) {
     staging();
-    const int code = write_outputs(*out, s, runs);
+    if (!figures) figures = std::make_unique<report::FigureDrawer>(out->path(), s);
+    const int code = write_outputs(*out, s, runs, *figures);
     if (code != kOk) return code;
   }
 

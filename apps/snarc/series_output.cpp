@@ -7,9 +7,7 @@
 #include <zlib.h>
 
 #include <algorithm>
-#include <array>
 #include <cerrno>
-#include <charconv>
 #include <condition_variable>
 #include <deque>
 #include <cmath>
@@ -21,6 +19,7 @@
 #include <thread>
 
 #include "output_dir.hpp"
+#include "series_text.hpp"
 #include "snarc/report/report.hpp"
 
 namespace snarc::app {
@@ -60,66 +59,6 @@ double command_step(const sim::Scenario& s) {
     step = std::min(step, lim / counts);
   }
   return std::isfinite(step) ? step : 1e-5;  // no finite limit: 1e-6 V (N m) after /10
-}
-
-// Fixed notation with d decimals, trailing zeros dropped, from the integer round(v 10^d)
-// (|v| 10^d < 2^53, so the integer is exact; the result is within 10^-d / 2 of v up to one
-// rounding of the product). About 5x faster than std::to_chars with a precision.
-constexpr std::array<double, 13> kPow10 = {1, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10, 1e11, 1e12};
-
-void put_fixed(std::string& out, double v, int d) {
-  const long long n = std::llround(v * kPow10[static_cast<std::size_t>(d)]);
-  if (n == 0) {
-    out.push_back('0');
-    return;
-  }
-  unsigned long long u = n < 0 ? 0ULL - static_cast<unsigned long long>(n) : static_cast<unsigned long long>(n);
-  std::array<char, 24> r{};  // digits, least significant first
-  int len = 0;
-  while (u > 0) {
-    r[static_cast<std::size_t>(len++)] = static_cast<char>('0' + u % 10);
-    u /= 10;
-  }
-  int z = 0;  // trailing zeros of the decimals
-  while (z < d && (z >= len || r[static_cast<std::size_t>(z)] == '0')) ++z;
-  if (n < 0) out.push_back('-');
-  if (len > d) {
-    for (int i = len - 1; i >= d; --i) out.push_back(r[static_cast<std::size_t>(i)]);
-  } else {
-    out.push_back('0');
-  }
-  if (z == d) return;
-  out.push_back('.');
-  for (int i = d - 1; i >= z; --i) out.push_back(i < len ? r[static_cast<std::size_t>(i)] : '0');
-}
-
-// One value; NaN is an empty field, infinities are inf / -inf.
-void put(std::string& out, double v, const ColumnFormat& f) {
-  if (std::isnan(v)) return;
-  if (std::isinf(v)) {
-    out += v > 0 ? "inf" : "-inf";
-    return;
-  }
-  std::array<char, 400> buf{};
-  char* const b = buf.data();
-  char* e = nullptr;
-  if (f.decimals >= 0 && f.decimals <= 12 && std::fabs(v) * kPow10[static_cast<std::size_t>(f.decimals)] < 9e15) {
-    put_fixed(out, v, f.decimals);
-    return;
-  }
-  if (f.decimals >= 0 && std::fabs(v) < 1e15) {
-    e = std::to_chars(b, b + buf.size(), v, std::chars_format::fixed, f.decimals).ptr;
-    if (f.decimals > 0) {
-      while (e[-1] == '0') --e;
-      if (e[-1] == '.') --e;
-    }
-    if (e - b == 2 && b[0] == '-' && b[1] == '0') e = b + 1, b[0] = '0';  // "-0" after rounding
-  } else if (f.significant > 0) {
-    e = std::to_chars(b, b + buf.size(), v, std::chars_format::general, f.significant).ptr;
-  } else {
-    e = std::to_chars(b, b + buf.size(), v).ptr;
-  }
-  out.append(b, e);
 }
 
 // A file written through a temporary, checked at every step; gzip or plain. The pieces are
@@ -448,17 +387,22 @@ struct SeriesOutput::Impl {
   const sim::Scenario& scenario;
   SeriesOptions opt;
   std::function<std::string()> folder;
+  std::function<void(const sim::RunResult&)> ended;
   std::vector<ColumnFormat> fmt;
   std::string u_unit;
   sim::SeriesLayout lay;
   std::string path;
   std::unique_ptr<SeriesFile> file;
-  std::string buf;
+  std::string buf;      // the piece being filled: buf[0, len) is text, the rest room for a row
+  std::size_t len = 0;
+  std::size_t row_room = 0;  // the longest text one row can take
   Keeper keeper;
 };
 
-SeriesOutput::SeriesOutput(const sim::Scenario& s, const SeriesOptions& o, std::function<std::string()> folder)
-    : impl_(new Impl{s, o, std::move(folder), series_column_formats(s, o), s.plant.motors_enabled ? "V" : "N m", {}, {}, nullptr, {}, {}}) {
+SeriesOutput::SeriesOutput(const sim::Scenario& s, const SeriesOptions& o, std::function<std::string()> folder,
+                           std::function<void(const sim::RunResult&)> ended)
+    : impl_(new Impl{s, o, std::move(folder), std::move(ended), series_column_formats(s, o), s.plant.motors_enabled ? "V" : "N m",
+                     {}, {}, nullptr, {}, 0, 0, {}}) {
   if (o.mode == SeriesOptions::Mode::None) impl_->folder = nullptr;
 }
 
@@ -470,6 +414,7 @@ void SeriesOutput::begin(const sim::SeriesLayout& layout) {
   m.keeper.begin(layout);
   m.file.reset();
   m.buf.clear();
+  m.len = 0;
   if (!m.folder) return;
   m.path = m.folder() + "/" + series_file_name(layout.controller, m.opt);
   m.file = std::make_unique<SeriesFile>(m.path, m.opt.format == SeriesOptions::Format::CsvGz);
@@ -477,6 +422,9 @@ void SeriesOutput::begin(const sim::SeriesLayout& layout) {
                                                                         report::joint_names(m.scenario));
   for (std::size_t c = 0; c < head.size(); ++c) m.buf += (c > 0 ? "," : "") + head[c];
   m.buf += '\n';
+  m.len = m.buf.size();
+  m.row_room = head.size() * (kMaxFieldChars + 1) + 1;
+  m.buf.resize(std::max(m.len, kPiece) + m.row_room);
 }
 
 void SeriesOutput::row(const sim::SampleRow& r) {
@@ -484,37 +432,43 @@ void SeriesOutput::row(const sim::SampleRow& r) {
   m.keeper.current_k_ = r.k;
   m.keeper.add(r);
   if (!m.file || r.k % m.opt.every != 0) return;
+  // Straight into the piece (room for one row is always left), handed on at kPiece bytes.
   const std::size_t n = m.lay.joints;
-  std::string& b = m.buf;
-  put(b, r.t, m.fmt[0]);
+  char* const start = m.buf.data();
+  char* p = put_field(start + m.len, r.t, m.fmt[0]);
   const double* cols[] = {r.q, r.q_d, r.e, r.q_meas, r.q_hat, r.q_hat_dot, r.u_cmd, r.u_applied, r.w_norm};
   for (std::size_t c = 0; c < 9; ++c)
     for (std::size_t j = 0; j < n; ++j) {
-      b.push_back(',');
-      put(b, cols[c][j], m.fmt[1 + c]);
+      *p++ = ',';
+      p = put_field(p, cols[c][j], m.fmt[1 + c]);
     }
-  b.push_back(',');
-  put(b, r.alpha, m.fmt[10]);
+  *p++ = ',';
+  p = put_field(p, r.alpha, m.fmt[10]);
   if (r.p != nullptr)
     for (const double* v : {r.p, r.p_d})
       for (std::size_t j = 0; j < 2; ++j) {
-        b.push_back(',');
-        put(b, v[j], m.fmt[11]);
+        *p++ = ',';
+        p = put_field(p, v[j], m.fmt[11]);
       }
-  b.push_back('\n');
-  if (b.size() >= kPiece) {
-    m.file->write(std::move(b));
-    b = std::string();
-    b.reserve(kPiece + 4096);
+  *p++ = '\n';
+  m.len = static_cast<std::size_t>(p - start);
+  if (m.len >= kPiece) {
+    m.buf.resize(m.len);
+    m.file->write(std::move(m.buf));
+    m.buf = std::string(kPiece + m.row_room, '\0');
+    m.len = 0;
   }
 }
 
 void SeriesOutput::end(sim::RunResult& result) {
   Impl& m = *impl_;
   result.series = m.keeper.finish();
+  if (m.ended) m.ended(result);
   if (!m.file) return;
+  m.buf.resize(m.len);
   m.file->write(std::move(m.buf));
   m.buf = std::string();
+  m.len = 0;
   m.file->place();
   m.file.reset();
   files_.push_back(m.path);

@@ -63,10 +63,12 @@ inline constexpr std::size_t kKeptRows = 16384;
 /// a decimated copy of at most kKeptRows rows, each a real sample: per bucket of samples the
 /// first one and those where e_j and u_cmd,j reach their minimum and maximum and where the
 /// path gap is largest, so peaks survive. Throws std::runtime_error naming the file when a
-/// write fails.
+/// write fails. `ended` (when given) is called with each finished result, its kept copy in
+/// place (e.g. to start drawing its figure while the next run simulates).
 class SeriesOutput final : public sim::SeriesSink {
  public:
-  SeriesOutput(const sim::Scenario& s, const SeriesOptions& o, std::function<std::string()> folder);
+  SeriesOutput(const sim::Scenario& s, const SeriesOptions& o, std::function<std::string()> folder,
+               std::function<void(const sim::RunResult&)> ended = {});
   ~SeriesOutput() override;
   SeriesOutput(const SeriesOutput&) = delete;
   SeriesOutput& operator=(const SeriesOutput&) = delete;

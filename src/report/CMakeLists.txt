@@ -25,4 +25,6 @@ target_include_directories(snarc_report PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURC
 target_compile_features(snarc_report PUBLIC cxx_std_20)
 # The scenario header includes core and plant headers.
 target_link_libraries(snarc_report PUBLIC snarc::core snarc::plant)
+find_package(Threads REQUIRED)  # figures: several gnuplot processes at once (figures.cpp)
+target_link_libraries(snarc_report PRIVATE Threads::Threads)
 snarc_set_warnings(snarc_report)

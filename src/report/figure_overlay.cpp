@@ -29,7 +29,7 @@ void panel_abs_e(FigureParts& f, const sim::Scenario& sc, const std::vector<cons
     const sim::Series& s = runs[i]->series;
     if (j >= s.joints) continue;
     const std::string name = block(i, "e", j);
-    append_datablock(f.data, name, decimate_envelope({&s.t, 1, 0}, {&s.e, s.joints, j}, 0, s.t.size(), kMaxPoints, true));
+    append_datablock(f.data, name, decimate_envelope({&s.t, 1, 0}, {&s.e, s.joints, j}, 0, s.t.size(), kPanelPixels, true));
     plot += std::string(plot.empty() ? "plot " : ", ") + "$" + name + " using 1:($2 > 0 ? $2*1000 : 1/0) with lines lw 1 lc rgb '" +
             series_color(i) + "' dt " + line_dash(i) + " title " + gp_quote(runs[i]->controller);
   }

@@ -10,8 +10,13 @@
 
 namespace snarc::report::detail {
 
-/// At most this many points per curve.
-inline constexpr std::size_t kMaxPoints = 5000;
+/// Width of one panel in pixels: the figures are two panels (1400 px) wide, the overlay 700 px
+/// per joint column (a panel's plot area is narrower still).
+inline constexpr std::size_t kPanelPixels = 700;
+
+/// At most this many points per curve: the minimum and the maximum of each pixel column
+/// (docs/outputs.md "Figures"); a log-scale envelope keeps one maximum per column.
+inline constexpr std::size_t kMaxPoints = 2 * kPanelPixels;
 
 /// One controller, 2 x 2: (a) path, (b) magnified part, (c) u_j(t), (d) e_j(t).
 /// The run must have at least two samples.

@@ -68,8 +68,18 @@ void panel_zoom(FigureParts& f, const Space& sp, const sim::Series& s, double wi
   }
   const double span = s.t.back() - s.t[k0];
   const double sc = sp.zoom_scale;
-  append_datablock(f.data, "zd", decimate_stride(sp.dx, sp.dy, k0, n, kMaxPoints));
-  append_datablock(f.data, "za", decimate_stride(sp.ax, sp.ay, k0, n, kMaxPoints));
+  // A square window centred on the desired point, a few gaps wide (at least 2 units each way);
+  // only the samples it shows are drawn.
+  const double half = std::max(4.0 * std::max(gap, 0.0) * sc, 2.0);
+  const double cx = sp.dx.at(worst) * sc, cy = sp.dy.at(worst) * sc;
+  if (sp.over_time) {
+    append_datablock(f.data, "zd", decimate_stride(sp.dx, sp.dy, k0, n, kMaxPoints));
+    append_datablock(f.data, "za", decimate_stride(sp.ax, sp.ay, k0, n, kMaxPoints));
+  } else {
+    const Box box{(cx - half) / sc, (cx + half) / sc, (cy - half) / sc, (cy + half) / sc};
+    append_datablock(f.data, "zd", decimate_in_box(sp.dx, sp.dy, k0, n, box, kMaxPoints));
+    append_datablock(f.data, "za", decimate_in_box(sp.ax, sp.ay, k0, n, box, kMaxPoints));
+  }
   Curve w;
   w.x = {sp.dx.at(worst), sp.ax.at(worst)};
   w.y = {sp.dy.at(worst), sp.ay.at(worst)};
@@ -83,9 +93,6 @@ void panel_zoom(FigureParts& f, const Space& sp, const sim::Series& s, double wi
               "$za using 1:($2*" + shortest(sc) + ") with lines lw 1.2 lc rgb '#0072B2' title 'actual'\n";
     return;
   }
-  // A square window centred on the desired point, a few gaps wide (at least 2 units each way).
-  const double half = std::max(4.0 * std::max(gap, 0.0) * sc, 2.0);
-  const double cx = sp.dx.at(worst) * sc, cy = sp.dy.at(worst) * sc;
   const std::string x = sp.xlabel.substr(0, sp.xlabel.find(' ')), y = sp.ylabel.substr(0, sp.ylabel.find(' '));
   f.body += "set xlabel " + gp_quote(x + " (" + sp.zoom_unit + ")") + "\nset ylabel " + gp_quote(y + " (" + sp.zoom_unit + ")") + "\n";
   f.body += "set size ratio -1\nset xrange [" + shortest(cx - half) + ":" + shortest(cx + half) + "]\n";

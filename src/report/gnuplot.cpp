@@ -1,19 +1,27 @@
 // Running gnuplot and feeding it data.
 #include "gnuplot.hpp"
 
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
+#include <cerrno>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <limits>
 #include <sstream>
 #include <system_error>
+
+extern char** environ;  // the process environment, for posix_spawn
 
 namespace snarc::report::detail {
 
@@ -48,16 +56,31 @@ std::string gp_quote(std::string_view s) {
 
 namespace {
 
-// A POSIX shell single-quoted word.
-std::string sh_quote(std::string_view s) {
-  std::string out = "'";
-  for (const char c : s) {
-    if (c == '\'')
-      out += "'\\''";
-    else
-      out.push_back(c);
-  }
-  return out + "'";
+// gnuplot <script> with stdout and stderr to the log, stdin from /dev/null; waits for it.
+// posix_spawn, not system(): system() ignores SIGINT in the whole process while it waits,
+// which would hold off Ctrl-C from a simulation running meanwhile. "" or why it did not start.
+std::string spawn_and_wait(const std::string& gnuplot, const std::string& script, const std::string& log_path, int& status) {
+  posix_spawn_file_actions_t files;
+  posix_spawnattr_t attr;
+  posix_spawn_file_actions_init(&files);
+  posix_spawn_file_actions_addopen(&files, 0, "/dev/null", O_RDONLY, 0);
+  posix_spawn_file_actions_addopen(&files, 1, log_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_adddup2(&files, 1, 2);
+  posix_spawnattr_init(&attr);
+  sigset_t none;
+  sigemptyset(&none);
+  posix_spawnattr_setsigmask(&attr, &none);
+  posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETSIGMASK);
+  std::string a0 = gnuplot, a1 = script;
+  char* argv[] = {a0.data(), a1.data(), nullptr};
+  pid_t pid = 0;
+  const int rc = posix_spawn(&pid, gnuplot.c_str(), &files, &attr, argv, environ);
+  posix_spawn_file_actions_destroy(&files);
+  posix_spawnattr_destroy(&attr);
+  if (rc != 0) return std::string("cannot start gnuplot: ") + std::strerror(rc);
+  while (::waitpid(pid, &status, 0) < 0)
+    if (errno != EINTR) return std::string("cannot wait for gnuplot: ") + std::strerror(errno);
+  return {};
 }
 
 // The last part of a text file (gnuplot's messages).
@@ -117,7 +140,9 @@ Curve decimate_stride(const ColumnView& x, const ColumnView& y, std::size_t k0, 
   return c;
 }
 
-// Min and max of each bucket (or max |y|), in time order.
+// Min and max of each bucket (or max |y|), in time order. The buckets split the time span
+// evenly (one per pixel column when max_points is twice the panel's width), so a part of the
+// run that was kept densely gets no more points than any other part of the same width.
 Curve decimate_envelope(const ColumnView& t, const ColumnView& y, std::size_t k0, std::size_t k1,
                         std::size_t max_points, bool abs_max) {
   Curve c;
@@ -137,23 +162,71 @@ Curve decimate_envelope(const ColumnView& t, const ColumnView& y, std::size_t k0
   }
   const std::size_t per_bucket = abs_max ? 1 : 2;
   const std::size_t buckets = std::max<std::size_t>(1, max_points / per_bucket);
-  for (std::size_t b = 0; b < buckets; ++b) {
-    const std::size_t a = k0 + b * n / buckets, e = k0 + (b + 1) * n / buckets;
-    std::size_t kmin = a, kmax = a;
-    bool any = false;
-    for (std::size_t k = a; k < e; ++k) {
-      const double v = value(k);
-      if (!std::isfinite(v)) continue;
-      if (!any || v < value(kmin)) kmin = k;
-      if (!any || v > value(kmax)) kmax = k;
-      any = true;
-    }
-    if (!any) continue;
+  const double t0 = t.at(k0), span = t.at(k1 - 1) - t0;
+  const bool by_time = std::isfinite(t0) && std::isfinite(span) && span > 0;
+  // Bucket of sample k: by its time, else (no usable time) by its index.
+  const auto bucket_of = [&](std::size_t k) -> std::size_t {
+    const double f = by_time ? (t.at(k) - t0) / span : static_cast<double>(k - k0) / static_cast<double>(n);
+    if (!(f > 0)) return 0;
+    return std::min(buckets - 1, static_cast<std::size_t>(f * static_cast<double>(buckets)));
+  };
+  std::size_t kmin = k0, kmax = k0, current = 0;
+  bool any = false;
+  const auto emit = [&] {
+    if (!any) return;
     if (abs_max) {
       add(kmax);
     } else {
       add(std::min(kmin, kmax));
       if (kmin != kmax) add(std::max(kmin, kmax));
+    }
+    any = false;
+  };
+  for (std::size_t k = k0; k < k1; ++k) {
+    const double v = value(k);
+    if (!std::isfinite(v) || !std::isfinite(t.at(k))) continue;
+    if (const std::size_t b = bucket_of(k); b != current) {
+      emit();
+      current = b;
+    }
+    if (!any || v < value(kmin)) kmin = k;
+    if (!any || v > value(kmax)) kmax = k;
+    any = true;
+  }
+  emit();
+  return c;
+}
+
+bool Box::contains(double x, double y) const { return x >= x0 && x <= x1 && y >= y0 && y <= y1; }
+
+// Stretches of samples inside the box (with one neighbour each side), thinned to every m-th.
+Curve decimate_in_box(const ColumnView& x, const ColumnView& y, std::size_t k0, std::size_t k1, const Box& box,
+                      std::size_t max_points) {
+  Curve c;
+  if (k1 <= k0 || max_points < 2) return c;
+  const auto inside = [&](std::size_t k) { return k >= k0 && k < k1 && box.contains(x.at(k), y.at(k)); };
+  const auto drawn = [&](std::size_t k) { return inside(k) || (k > k0 && inside(k - 1)) || inside(k + 1); };
+  std::size_t count = 0;
+  for (std::size_t k = k0; k < k1; ++k)
+    if (drawn(k)) ++count;
+  const std::size_t m = std::max<std::size_t>(1, (count + max_points - 1) / max_points);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  std::size_t i = 0;
+  bool in_stretch = false;
+  for (std::size_t k = k0; k < k1; ++k) {
+    if (!drawn(k)) {
+      in_stretch = false;
+      continue;
+    }
+    const bool first = !in_stretch, last = k + 1 >= k1 || !drawn(k + 1);
+    if (first && !c.x.empty()) {  // a break in the line
+      c.x.push_back(nan);
+      c.y.push_back(nan);
+    }
+    in_stretch = true;
+    if ((i++ % m == 0 || first || last) && std::isfinite(x.at(k)) && std::isfinite(y.at(k))) {
+      c.x.push_back(x.at(k));
+      c.y.push_back(y.at(k));
     }
   }
   return c;
@@ -183,6 +256,10 @@ void append_datablock(std::string& script, std::string_view name, const Curve& c
   script += " << EOD\n";
   std::array<char, 64> buf{};
   for (std::size_t i = 0; i < c.x.size(); ++i) {
+    if (std::isnan(c.x[i])) {
+      script += '\n';  // a blank line: gnuplot breaks the line here
+      continue;
+    }
     std::snprintf(buf.data(), buf.size(), "%.9g %.9g\n", c.x[i], c.y[i]);
     script += buf.data();
   }
@@ -227,7 +304,10 @@ std::size_t final_window_start(const std::vector<double>& t, double window) {
 
 // Script to a temporary file, gnuplot's output to a log; outputs renamed when all exist.
 std::string run_gnuplot(const std::string& gnuplot, const std::string& dir, const FigureJob& job) {
-  const std::string stem = (fs::path(dir) / (".snarc_gnuplot." + std::to_string(::getpid()))).string();
+  // A number per call: figures are drawn by several gnuplot processes at once.
+  static std::atomic<unsigned> calls{0};
+  const std::string stem =
+      (fs::path(dir) / (".snarc_gnuplot." + std::to_string(::getpid()) + "." + std::to_string(calls++))).string();
   const std::string script_path = stem + ".gp", log_path = stem + ".log";
   const auto cleanup = [&] {
     std::error_code ec;
@@ -243,14 +323,11 @@ std::string run_gnuplot(const std::string& gnuplot, const std::string& dir, cons
       return "cannot write the gnuplot script " + script_path;
     }
   }
-  const std::string cmd = sh_quote(gnuplot) + " " + sh_quote(script_path) + " >" + sh_quote(log_path) + " 2>&1";
-  const int status = std::system(cmd.c_str());
-  std::string message;
-  if (status == -1) {
-    message = "cannot start gnuplot";
-  } else if (WIFSIGNALED(status)) {
+  int status = 0;
+  std::string message = spawn_and_wait(gnuplot, script_path, log_path, status);
+  if (message.empty() && WIFSIGNALED(status)) {
     message = "gnuplot was killed by signal " + std::to_string(WTERMSIG(status));
-  } else if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+  } else if (message.empty() && (!WIFEXITED(status) || WEXITSTATUS(status) != 0)) {
     message = "gnuplot failed (exit status " + std::to_string(WEXITSTATUS(status)) + "): " + tail_of(log_path, 600);
   }
   // A zero exit is not enough: gnuplot does not report a short write (full disk), so each file

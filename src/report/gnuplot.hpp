@@ -33,11 +33,26 @@ struct Curve {
 Curve decimate_stride(const ColumnView& x, const ColumnView& y, std::size_t k0, std::size_t k1,
                       std::size_t max_points);
 
-/// Samples k0..k1-1 of y(t) in buckets: the minimum and the maximum of each bucket, in time
-/// order, so that peaks and chattering survive decimation (at most max_points remain). With
-/// abs_max, |y| is used and only each bucket's maximum is kept (log-scale envelopes).
+/// Samples k0..k1-1 of y(t) in max_points / 2 buckets of equal time span (a pixel column each
+/// when max_points is twice the panel's width in pixels): the minimum and the maximum of each
+/// bucket, in time order, so that peaks and chattering survive decimation (at most max_points
+/// remain; all samples when there are no more). With abs_max, |y| is used and only each of
+/// max_points buckets keeps its maximum (log-scale envelopes).
 Curve decimate_envelope(const ColumnView& t, const ColumnView& y, std::size_t k0, std::size_t k1,
                         std::size_t max_points, bool abs_max = false);
+
+/// A rectangle of the plane: what a magnified panel shows.
+struct Box {
+  double x0 = 0, x1 = 0, y0 = 0, y1 = 0;
+  bool contains(double x, double y) const;
+};
+
+/// Samples k0..k1-1 of (x, y) that a panel showing only `box` draws: those inside it and their
+/// neighbours (so that lines reach the border), every m-th of them so that about max_points
+/// remain (each stretch keeps its first and last sample); a NaN point between two stretches
+/// (a blank line in the datablock) breaks the line.
+Curve decimate_in_box(const ColumnView& x, const ColumnView& y, std::size_t k0, std::size_t k1, const Box& box,
+                      std::size_t max_points);
 
 /// Smallest and largest y of the curves (NaN when they are empty).
 void y_extent(const Curve& c, double& lo, double& hi);
@@ -45,7 +60,7 @@ void y_extent(const Curve& c, double& lo, double& hi);
 /// "set yrange" over [lo, hi] with room above for a one-line key inside the graph.
 std::string yrange_with_key_room(double lo, double hi);
 
-/// Appends "$name << EOD ... EOD" holding the curve's points.
+/// Appends "$name << EOD ... EOD" holding the curve's points (a NaN x: a blank line, a break).
 void append_datablock(std::string& script, std::string_view name, const Curve& c);
 
 /// A figure before the terminal is chosen: datablocks, plotting commands, size in pixels.

@@ -34,28 +34,25 @@ std::string esc(std::string_view t) {
   return out;
 }
 
-// RFC 4648 base64 (the figures travel as data: URIs, so their ids cannot clash in the page).
-std::string base64(std::string_view in) {
-  static constexpr char kAlphabet[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-  std::string out;
-  out.reserve((in.size() + 2) / 3 * 4);
-  std::size_t i = 0;
-  for (; i + 2 < in.size(); i += 3) {
-    const auto n = (static_cast<unsigned>(static_cast<unsigned char>(in[i])) << 16) |
-                   (static_cast<unsigned>(static_cast<unsigned char>(in[i + 1])) << 8) |
-                   static_cast<unsigned>(static_cast<unsigned char>(in[i + 2]));
-    out.push_back(kAlphabet[(n >> 18) & 63u]);
-    out.push_back(kAlphabet[(n >> 12) & 63u]);
-    out.push_back(kAlphabet[(n >> 6) & 63u]);
-    out.push_back(kAlphabet[n & 63u]);
-  }
-  if (i < in.size()) {
-    unsigned n = static_cast<unsigned>(static_cast<unsigned char>(in[i])) << 16;
-    if (i + 1 < in.size()) n |= static_cast<unsigned>(static_cast<unsigned char>(in[i + 1])) << 8;
-    out.push_back(kAlphabet[(n >> 18) & 63u]);
-    out.push_back(kAlphabet[(n >> 12) & 63u]);
-    out.push_back(i + 1 < in.size() ? kAlphabet[(n >> 6) & 63u] : '=');
-    out.push_back('=');
+// An SVG as the body of a data: URI inside a double-quoted attribute: percent-encoded where
+// the URL or the attribute needs it (% # " & < > and the ':' of URLs, so the page names no
+// address), line breaks as spaces (the same to XML), everything else as it is; about the size
+// of the SVG itself, where base64 would be 4/3 of it.
+std::string svg_data_uri(std::string_view svg) {
+  static constexpr char kHex[] = "0123456789ABCDEF";
+  std::string out = "data:image/svg+xml,";
+  out.reserve(out.size() + svg.size() + svg.size() / 16);
+  for (const char ch : svg) {
+    const auto c = static_cast<unsigned char>(ch);
+    if (c == '\n' || c == '\r' || c == '\t') {
+      out.push_back(' ');
+    } else if (c < 0x20 || c >= 0x7F || c == '%' || c == '#' || c == '"' || c == '&' || c == '<' || c == '>' || c == ':') {
+      out.push_back('%');
+      out.push_back(kHex[c >> 4]);
+      out.push_back(kHex[c & 15u]);
+    } else {
+      out.push_back(ch);
+    }
   }
   return out;
 }
@@ -218,7 +215,7 @@ std::string figures_section(const std::vector<HtmlFigure>& figures) {
   std::ostringstream o;
   o << "<h2 id=\"figures\">Figures</h2>\n";
   for (const HtmlFigure& f : figures)
-    o << "<figure><img alt=\"" << esc(f.title) << "\" src=\"data:image/svg+xml;base64," << base64(f.svg)
+    o << "<figure><img alt=\"" << esc(f.title) << "\" src=\"" << svg_data_uri(f.svg)
       << "\"><figcaption>" << esc(f.title) << "</figcaption></figure>\n";
   return o.str();
 }

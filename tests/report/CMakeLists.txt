@@ -22,3 +22,6 @@ target_include_directories(test_report_any_n PRIVATE ${PROJECT_SOURCE_DIR}/src/r
 # terms.png: the rms of the terms of (10) per snarc controller.
 snarc_add_test(test_report_terms SOURCES test_figure_terms.cpp LIBS snarc::report)
 target_include_directories(test_report_terms PRIVATE ${PROJECT_SOURCE_DIR}/src/report)
+# The figures' point bound: a minimum and a maximum per pixel column, magnified panels clipped.
+snarc_add_test(test_report_figure_points SOURCES test_figure_points.cpp LIBS snarc::report)
+target_include_directories(test_report_figure_points PRIVATE ${PROJECT_SOURCE_DIR}/src/report)

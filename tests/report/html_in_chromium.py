@@ -8,6 +8,7 @@ usage: html_in_chromium.py SNARC_BINARY WORK_DIR
 import html.parser
 import json
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -44,6 +45,22 @@ class Cells(html.parser.HTMLParser):
         for k in ("src", "href"):
             if k in a and not a[k].startswith(("#", "data:")):
                 self.urls.append(a[k])
+
+
+def image_widths(work, page_text):
+    """The natural widths of a page's images once loaded (0: did not decode), read from a copy
+    of the page with a script that writes them into the body (report.html itself has none)."""
+    probe = os.path.join(work, "probe.html")
+    script = ("<script>window.addEventListener('load', () => document.body.setAttribute('data-images', "
+              "[...document.images].map(i => i.naturalWidth).join(' ')));</script></body>")
+    with open(probe, "w") as g:
+        g.write(page_text.replace("</body>", script))
+    dom, _ = chromium(work, "file://" + probe, "--virtual-time-budget=10000", "--dump-dom")
+    os.remove(probe)
+    found = re.search(r'data-images="([^"]*)"', dom)
+    if found is None:
+        sys.exit("FAIL: the probe page did not report its images")
+    return [int(w) for w in found.group(1).split()]
 
 
 def at(doc, path):
@@ -91,8 +108,16 @@ def main():
     joints = len(doc["controllers"][0]["joints"])
     if checked < 8 * joints * len(doc["controllers"]):
         sys.exit(f"FAIL: only {checked} numbers in the page")
-    if dom.count("data:image/svg+xml;base64,") < len(doc["controllers"]) + 1:
+    if dom.count("data:image/svg+xml,") < len(doc["controllers"]) + 1:
         sys.exit("FAIL: the figures are not in the page")
+
+    # Every figure decodes to an image (the check is first shown to catch a broken one).
+    if image_widths(work, "<html><body><img src=\"data:image/svg+xml,%3Csvg xmlns\"></body></html>") != [0]:
+        sys.exit("FAIL: the image check does not see a figure that does not decode")
+    with open(page) as f:
+        images = image_widths(work, f.read())
+    if len(images) < len(doc["controllers"]) + 1 or min(images) < 100:
+        sys.exit(f"FAIL: figures that do not decode to an image (natural widths {images})")
 
     # Screenshot: a PNG of the window size that is not one flat colour.
     shot = os.path.join(work, "report.png")

@@ -71,9 +71,27 @@ TEST_F(HtmlReport, NamesAreEscapedAndNothingExternalIsLoaded) {
   const std::string page = snarc::report::html_report(s, runs, {{"fig_eq29.svg", svg}});
   EXPECT_EQ(page.find("<b>&"), std::string::npos);
   EXPECT_NE(page.find("eq29 &lt;b&gt;&amp;&quot;x&quot;"), std::string::npos);
-  EXPECT_NE(page.find("src=\"data:image/svg+xml;base64,"), std::string::npos);
+  // The SVG travels percent-encoded (its markup and the ':' of its namespace do not reach the
+  // page) and decodes to itself, line breaks as spaces.
+  const std::string head = "src=\"data:image/svg+xml,";
+  const std::size_t from = page.find(head);
+  ASSERT_NE(from, std::string::npos);
+  const std::string body = page.substr(from + head.size(), page.find('"', from + head.size()) - from - head.size());
+  EXPECT_EQ(body.find_first_of("<>\"&#\n"), std::string::npos) << body;
+  std::string decoded;
+  for (std::size_t i = 0; i < body.size(); ++i) {
+    if (body[i] != '%') {
+      decoded += body[i];
+      continue;
+    }
+    decoded += static_cast<char>(std::stoi(body.substr(i + 1, 2), nullptr, 16));
+    i += 2;
+  }
+  std::string want = svg;
+  for (char& c : want) c = c == '\n' ? ' ' : c;
+  EXPECT_EQ(decoded, want);
   EXPECT_EQ(page.find("<script"), std::string::npos);
-  EXPECT_EQ(page.find("http://"), std::string::npos);   // the SVG's namespace travels base64-encoded
+  EXPECT_EQ(page.find("http://"), std::string::npos);
   EXPECT_EQ(page.find("https://"), std::string::npos);
 }
 

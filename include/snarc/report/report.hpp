@@ -5,6 +5,7 @@
 
 #include <cstdio>
 #include <functional>
+#include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -44,6 +45,28 @@ struct FigureResult {
 /// actual task path, (b) a magnified part, (c) control signals, (d) tracking errors; plus one
 /// overlay comparing the controllers. Never throws for a missing plotting tool.
 FigureResult make_figures(const std::string& dir, const sim::Scenario& s, const std::vector<sim::RunResult>& runs);
+
+/// make_figures in steps, so that the figures are drawn while the next controller simulates:
+/// add(run) starts that run's figure at once (gnuplot on a thread of the drawer's own, one
+/// core left to the caller), finish(runs) draws the overlay and the terms figure with every
+/// core and waits for all; it returns what make_figures(dir, s, runs) returns for the runs
+/// added in that order. Destroying the drawer waits for the figures already started and drops
+/// the others. s must outlive the drawer.
+class FigureDrawer {
+ public:
+  FigureDrawer(std::string dir, const sim::Scenario& s);
+  ~FigureDrawer();
+  FigureDrawer(const FigureDrawer&) = delete;
+  FigureDrawer& operator=(const FigureDrawer&) = delete;
+
+  void add(const sim::RunResult& r);
+  FigureResult finish(const std::vector<sim::RunResult>& runs);
+
+  struct Impl;
+
+ private:
+  std::unique_ptr<Impl> impl_;
+};
 
 /// One figure of report.html: a title and the SVG document's text.
 struct HtmlFigure {
