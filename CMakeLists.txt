@@ -17,15 +17,17 @@ option(SNARC_BUILD_PYTHON "Build the Python module snarc (when pybind11 and Pyth
 # Instruction set of the host build (the firmware is a project of its own, never affected).
 # Empty = the compiler's baseline (x86-64: SSE2), so that binaries run on any x86-64 machine.
 # x86-64-v3 adds AVX2/FMA for the vectorised controller step (--vector-step) and the plant
-# loops; GCC compiles ISO C++ with -ffp-contract=off, so no product-sum is fused and the
-# results stay those of the baseline build (docs/performance.md shows the check).
+# loops. -ffp-contract=off: GCC 12 would otherwise fuse a*b+c into one FMA (one rounding
+# instead of two) and the indices would differ from the baseline build's in their last digits;
+# without it the wider vectors give the speed and the results stay those of the baseline
+# (scripts/bench-arch.sh checks that every output file is identical).
 set(SNARC_HOST_ARCH "" CACHE STRING "Host -march: empty (baseline), x86-64-v2, x86-64-v3, x86-64-v4 or native")
 set_property(CACHE SNARC_HOST_ARCH PROPERTY STRINGS "" x86-64-v2 x86-64-v3 x86-64-v4 native)
 if(SNARC_HOST_ARCH)
   if(NOT SNARC_HOST_ARCH MATCHES "^(x86-64-v2|x86-64-v3|x86-64-v4|native)$")
     message(FATAL_ERROR "SNARC_HOST_ARCH='${SNARC_HOST_ARCH}': allowed are empty, x86-64-v2, x86-64-v3, x86-64-v4, native")
   endif()
-  add_compile_options(-march=${SNARC_HOST_ARCH})
+  add_compile_options(-march=${SNARC_HOST_ARCH} -ffp-contract=off)
 endif()
 
 include(cmake/SnarcWarnings.cmake)

@@ -17,8 +17,11 @@ namespace snarc::report::html {
 /// Text safe inside HTML elements and attribute values.
 std::string esc(std::string_view t);
 
-/// RFC 4648 base64 (the figures travel as data: URIs, so their ids cannot clash in the page).
-std::string base64(std::string_view in);
+/// An SVG as a data: URI for a double-quoted attribute (the figures travel as data: URIs, so
+/// their ids cannot clash in the page): percent-encoded where the URL or the attribute needs it
+/// (% # " & < > and the ':' of URLs, so the page names no address), line breaks as spaces (the
+/// same to XML), everything else as it is: about the size of the SVG, where base64 is 4/3 of it.
+std::string svg_data_uri(std::string_view svg);
 
 /// The style sheet of every page (inline: the page loads nothing).
 extern const char* const kStyle;

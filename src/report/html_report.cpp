@@ -19,7 +19,6 @@ namespace snarc::report {
 namespace {
 
 // The shared pieces of the report pages (html_page.hpp).
-using html::base64;
 using html::esc;
 using html::IndexDef;
 using html::joint_label;
@@ -120,9 +119,7 @@ std::string figures_section(const std::vector<HtmlFigure>& figures) {
   if (figures.empty()) return "<h2 id=\"figures\">Figures</h2>\n<p>No figures (see the run's messages).</p>\n";
   std::ostringstream o;
   o << "<h2 id=\"figures\">Figures</h2>\n";
-  for (const HtmlFigure& f : figures)
-    o << "<figure><img alt=\"" << esc(f.title) << "\" src=\"data:image/svg+xml;base64," << base64(f.svg)
-      << "\"><figcaption>" << esc(f.title) << "</figcaption></figure>\n";
+  for (const HtmlFigure& f : figures) o << html::figure_tag(f);
   return o.str();
 }
 

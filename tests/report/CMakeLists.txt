@@ -24,3 +24,6 @@ snarc_add_test(test_report_terms SOURCES test_figure_terms.cpp LIBS snarc::repor
 target_include_directories(test_report_terms PRIVATE ${PROJECT_SOURCE_DIR}/src/report)
 # report.html of montecarlo, sweep and tune outputs against their JSON.
 snarc_add_test(test_report_study_html SOURCES test_study_html.cpp LIBS snarc::report)
+# The figures' point bound: a minimum and a maximum per pixel column, magnified panels clipped.
+snarc_add_test(test_report_figure_points SOURCES test_figure_points.cpp LIBS snarc::report)
+target_include_directories(test_report_figure_points PRIVATE ${PROJECT_SOURCE_DIR}/src/report)

@@ -9,6 +9,7 @@ usage: html_in_chromium.py SNARC_BINARY WORK_DIR
 import html.parser
 import json
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -45,6 +46,22 @@ class Cells(html.parser.HTMLParser):
         for k in ("src", "href"):
             if k in a and not a[k].startswith(("#", "data:")):
                 self.urls.append(a[k])
+
+
+def image_widths(work, page_text):
+    """The natural widths of a page's images once loaded (0: did not decode), read from a copy
+    of the page with a script that writes them into the body (report.html itself has none)."""
+    probe = os.path.join(work, "probe.html")
+    script = ("<script>window.addEventListener('load', () => document.body.setAttribute('data-images', "
+              "[...document.images].map(i => i.naturalWidth).join(' ')));</script></body>")
+    with open(probe, "w") as g:
+        g.write(page_text.replace("</body>", script))
+    dom, _ = chromium(work, "file://" + probe, "--virtual-time-budget=10000", "--dump-dom")
+    os.remove(probe)
+    found = re.search(r'data-images="([^"]*)"', dom)
+    if found is None:
+        sys.exit("FAIL: the probe page did not report its images")
+    return [int(w) for w in found.group(1).split()]
 
 
 def at(doc, path):
@@ -85,8 +102,14 @@ def check_page(work, folder, json_name, min_numbers, min_figures):
         checked += 1
     if checked < min_numbers:
         sys.exit(f"FAIL: {page}: only {checked} numbers in the page (expected at least {min_numbers})")
-    if dom.count("data:image/svg+xml;base64,") < min_figures:
+    if dom.count("data:image/svg+xml,") < min_figures:
         sys.exit(f"FAIL: {page}: fewer than {min_figures} figures in the page")
+    # Every figure decodes to an image.
+    if min_figures > 0:
+        with open(page) as f:
+            images = image_widths(work, f.read())
+        if len(images) < min_figures or min(images) < 100:
+            sys.exit(f"FAIL: {page}: figures that do not decode to an image (natural widths {images})")
 
     # Screenshot: a PNG of the window size that is not one flat colour.
     import matplotlib.image  # Debian python3-matplotlib
@@ -118,6 +141,9 @@ def main():
                    check=True, stdout=subprocess.DEVNULL)
     doc = load(out, "indices.json")
     joints, controllers = len(doc["controllers"][0]["joints"]), len(doc["controllers"])
+    # The image check is first shown to catch a figure that does not decode.
+    if image_widths(work, "<html><body><img src=\"data:image/svg+xml,%3Csvg xmlns\"></body></html>") != [0]:
+        sys.exit("FAIL: the image check does not see a figure that does not decode")
     check_page(work, out, "indices.json", 8 * joints * controllers, controllers + 1)
 
     # The study outputs, each from a short real run: Monte Carlo, a 2 x 2 sweep, a tune.

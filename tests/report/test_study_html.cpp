@@ -97,7 +97,7 @@ TEST(StudyHtml, SweepNumbersEqualSweepJsonAndHeatMapsAreInline) {
   EXPECT_EQ(checked, 4u + 3u + 4u * (5u * (2u + 6u) + 8u));
   EXPECT_NE(page.find("low &lt;u&gt;"), std::string::npos);
   EXPECT_NE(page.find("cannot build &lt;x&gt;"), std::string::npos);
-  EXPECT_NE(page.find("<img alt=\"heatmap_eq29_e_f_j1.svg\" src=\"data:image/svg+xml;base64,"), std::string::npos);
+  EXPECT_NE(page.find("<img alt=\"heatmap_eq29_e_f_j1.svg\" src=\"data:image/svg+xml,"), std::string::npos);
   expect_self_contained_and_escaped(page);
   // Without draws: means only, and no figure means a note instead.
   r.draws = 0;
@@ -173,7 +173,7 @@ TEST(StudyHtml, TuneNumbersEqualTuneJsonInTableILayout) {
   EXPECT_NE(page.find("data-path=\"start_nominal.certified_bound.1\" data-raw=\"null\">inf / 24.00</td>"),
             std::string::npos) << "an unbounded certificate against the limit";
   EXPECT_NE(page.find("Ts*kd &gt; 0.5"), std::string::npos);
-  EXPECT_NE(page.find("<img alt=\"convergence.svg\" src=\"data:image/svg+xml;base64,"), std::string::npos);
+  EXPECT_NE(page.find("<img alt=\"convergence.svg\" src=\"data:image/svg+xml,"), std::string::npos);
   expect_self_contained_and_escaped(page);
   // No held-out draws: no held-out table.
   snarc::tune::TuneResult none = r;
