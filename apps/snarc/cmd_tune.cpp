@@ -167,9 +167,10 @@ TuneCommand add_tune(CLI::App& app) {
       ->capture_default_str()
       ->check(CLI::Range(0LL, 100000LL));
   s->add_option("--robust", c.robust, "Aggregate over draws")->capture_default_str()->check(CLI::IsMember({"mean", "worst"}));
-  s->add_option("--objective", c.objective, "e_f (default), task_rms, e_M_after (after --settle), rms_u")
+  s->add_option("--objective", c.objective,
+                "e_f (default), task_rms, e_M_after (after --settle), rms_u, worst_e_f (the worst joint's e_f)")
       ->capture_default_str()
-      ->check(CLI::IsMember({"e_f", "task_rms", "e_M_after", "rms_u"}));
+      ->check(CLI::IsMember({"e_f", "task_rms", "e_M_after", "rms_u", "worst_e_f"}));
   s->add_option("--settle", c.settle, "Settling time for --objective e_M_after, s")->capture_default_str();
   s->add_option("--weight-rms", c.weight_rms, "Weight of rms(e) relative to the start")->capture_default_str();
   s->add_option("--weight-tv", c.weight_tv, "Weight of TV(u) relative to the start")->capture_default_str();
@@ -191,6 +192,9 @@ TuneCommand add_tune(CLI::App& app) {
       ->expected(1)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   s->add_option("--choices", c.choices, "Network widths to choose from: count=16,32,64")
+      ->expected(1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  s->add_option("--tie", c.tie, "Search these per-joint families as one common factor each: K1,Lambda,... or none")
       ->expected(1)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   s->add_option("--resume", c.resume, "Continue the run in DIR from its history.csv (same options)");

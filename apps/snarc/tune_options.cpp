@@ -71,7 +71,7 @@ tune::TuneOptions to_options(const TuneCli& c, sim::TuneSpec t) {
   if (given("global-fraction")) t.global_fraction = c.global_fraction;
   if (given("seed")) t.seed = c.seed;
   // Choices are checked here too: the Python module passes them as text.
-  const std::vector<std::string> robusts{"mean", "worst"}, objectives{"e_f", "task_rms", "e_M_after", "rms_u"},
+  const std::vector<std::string> robusts{"mean", "worst"}, objectives{"e_f", "task_rms", "e_M_after", "rms_u", "worst_e_f"},
       globals{"crs2", "esch", "mlsl", "none"}, locals{"bobyqa", "sbplx", "none"};
   if (given("robust")) t.robust = robusts[choice(c.robust, "--robust", robusts)];
   if (given("objective")) t.objective = objectives[choice(c.objective, "--objective", objectives)];
@@ -101,6 +101,16 @@ tune::TuneOptions to_options(const TuneCli& c, sim::TuneSpec t) {
     if (t.count_choices.empty()) bad("--choices " + ch + ": no values");
   }
   tune::TuneOptions o = tune::options_from_spec(t);
+  // --tie K1,Lambda (repeatable); "none" unties every family; not given: the tuner's default.
+  if (given("tie")) {
+    o.tie.emplace();
+    for (const std::string& item : c.tie) {
+      std::stringstream ss(item);
+      std::string name;
+      while (std::getline(ss, name, ','))
+        if (name != "none" && !name.empty()) o.tie->push_back(name);
+    }
+  }
   o.threads = static_cast<unsigned>(c.threads);
   return o;
 }

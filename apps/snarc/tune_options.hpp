@@ -23,6 +23,7 @@ struct TuneCli {
   std::uint64_t seed = 1;
   int threads = 0;
   std::vector<std::string> fixes, bounds, choices;  // "NAME=VALUE", "NAME=LO:HI", "count=A,B,..."
+  std::vector<std::string> tie;  // "K1,Lambda" or "none" (repeatable)
   /// Whether the option NAME (the flag without "--": "evals", "weight-rms", ...) was given: a
   /// given option replaces the scenario's tune: value. Empty = every option counts as given.
   std::function<bool(const char*)> given;

@@ -341,17 +341,18 @@ def tune(scenario: Union[Scenario, str, os.PathLike, None] = None, *, controller
          objective: str = "e_f", settle: float = 1.0, weight_rms: float = 0.2, weight_tv: float = 0.05,
          seed: int = 1, threads: int = 0, global_algo: str = "crs2", local_algo: str = "bobyqa",
          global_fraction: float = 0.6, margin: float = 0.5, fix=(), bound=(), choices: Sequence[int] = (),
-         overrides: Iterable[str] = (), progress: Optional[Callable[[int, int, float], None]] = None) -> TuneResult:
+         tie: Optional[Sequence[str]] = None, overrides: Iterable[str] = (), progress: Optional[Callable[[int, int, float], None]] = None) -> TuneResult:
     """Tune one snarc controller of the scenario, as ``snarc tune`` (docs/tuning.md).
 
     controller: its name (None: the first snarc one). evals: evaluations, the start included;
     draws / holdout: draws of the uncertainty per candidate / for the re-check; time: wall budget
-    (s, 0 = none); robust: mean | worst; objective: e_f | task_rms | e_M_after | rms_u; settle (s)
+    (s, 0 = none); robust: mean | worst; objective: e_f | task_rms | e_M_after | rms_u | worst_e_f; settle (s)
     for e_M_after; weight_rms, weight_tv: weights of rms(e) and TV(u) relative to the start;
     global_algo: crs2 | esch | mlsl | none; local_algo: bobyqa | sbplx | none; margin: the
     sampled-time rule Ts * max(kd, Lambda_i) <= margin. fix: {"kd": 30} or ["kd=30"]; bound:
     {"Lambda": (5, 100)} or ["Lambda=5:100"] (per joint: "Lambda[1]"); choices: network widths
-    [16, 32, 64]. progress(evals, max_evals, best objective) after each evaluation (GIL held;
+    [16, 32, 64]; tie: per-joint families searched as one common factor each, e.g.
+    ["K1", "Lambda"] ([] unties all; None keeps the scenario's tune.tie). progress(evals, max_evals, best objective) after each evaluation (GIL held;
     an exception in it stops the search after the evaluation in progress and is re-raised).
     Bad options raise ValueError with the CLI's message. The GIL is released during the search.
     """
@@ -380,4 +381,6 @@ def tune(scenario: Union[Scenario, str, os.PathLike, None] = None, *, controller
     ch = list(choices)
     if ch:
         opts["choices"] = ["count=" + ",".join(str(int(c)) if float(c).is_integer() else repr(c) for c in ch)]
+    if tie is not None:
+        opts["tie"] = _strings("tie", tie) or ["none"]
     return TuneResult(_snarc._tune(scenario, opts, progress))

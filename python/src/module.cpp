@@ -491,6 +491,7 @@ to_dict() the same as a dict.)doc")
         list("fix", c.fixes);
         list("bound", c.bounds);
         list("choices", c.choices);
+        list("tie", c.tie);
         if (kw.contains("evals")) c.evals = kw["evals"].cast<std::size_t>();
         if (kw.contains("draws")) c.draws = kw["draws"].cast<std::size_t>();
         if (kw.contains("holdout")) c.holdout = kw["holdout"].cast<std::size_t>();

@@ -60,11 +60,11 @@ void read_tune(const Value& v, sim::Scenario& s) {
     if (!found) c.fail_allowed("the name of a controller of this scenario (" + names + ")");
     if (!snarc) c.fail_allowed("a snarc controller (only those are tuned)");
   }
-  static const char* const kObjectives[] = {"e_f", "task_rms", "e_M_after", "rms_u"};
+  static const char* const kObjectives[] = {"e_f", "task_rms", "e_M_after", "rms_u", "worst_e_f"};
   static const char* const kRobust[] = {"mean", "worst"};
   static const char* const kGlobal[] = {"crs2", "esch", "mlsl", "none"};
   static const char* const kLocal[] = {"bobyqa", "sbplx", "none"};
-  if (m.has("objective")) t.objective = kObjectives[m.get("objective").choice({"e_f", "task_rms", "e_M_after", "rms_u"})];
+  if (m.has("objective")) t.objective = kObjectives[m.get("objective").choice({"e_f", "task_rms", "e_M_after", "rms_u", "worst_e_f"})];
   if (m.has("robust")) t.robust = kRobust[m.get("robust").choice({"mean", "worst"})];
   if (m.has("global")) t.global = kGlobal[m.get("global").choice({"crs2", "esch", "mlsl", "none"})];
   if (m.has("local")) t.local = kLocal[m.get("local").choice({"bobyqa", "sbplx", "none"})];

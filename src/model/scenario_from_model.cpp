@@ -383,7 +383,9 @@ std::string plan_yaml(const ModelPlan& p, double sigma_sup1) {
     << "  - name: pd\n    type: pd\n    Kp: " << vec(kLambda) << "\n    Kd: " << vec(1.0)
     << "\n    derivative_cutoff: 100\n"
     << "  - name: computed_torque\n    type: computed_torque\n    Kp: " << repeat(n, "400") << "\n    Kd: "
-    << repeat(n, "40") << "\n";
+    << repeat(n, "40") << "\n"
+    << "tune:   # snarc tune minimises the worst joint's e_f here (docs/tuning.md \"Arms from --model\")\n"
+    << "  objective: worst_e_f\n";
   return o.str();
 }
 

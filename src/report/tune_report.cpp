@@ -73,6 +73,7 @@ const char* objective_name(tune::Objective o) {
     case tune::Objective::FinalError: return "e_f";
     case tune::Objective::TaskRms: return "task_rms";
     case tune::Objective::PeakAfter: return "e_M_after";
+    case tune::Objective::WorstFinalError: return "worst_e_f";
     case tune::Objective::RmsU: return "rms_u";
   }
   return "?";
@@ -132,6 +133,7 @@ std::string tune_json(const tune::TuneResult& r, const tune::TuneOptions& o, con
     w.begin_object();
     w.member("name", v.name);
     w.member("fixed", v.fixed);
+    w.member("tied", v.tied);
     w.member("lo", v.lo);
     w.member("hi", v.hi);
     w.member("scale", v.scale == tune::Scale::Log ? "log" : "linear");
@@ -202,7 +204,8 @@ std::string tune_table(const sim::Scenario& tuned, const tune::TuneResult& r) {
   for (std::size_t k = 0; k < r.space.size(); ++k) {
     const auto& v = r.space[k];
     out += "| " + v.name + " | " + readable(r.history.front().values[k]) + " | " + readable(b.values[k]) + " | " +
-           (v.fixed ? std::string("fixed") : readable(v.lo) + " .. " + readable(v.hi) + (v.scale == tune::Scale::Log ? " (log)" : "")) +
+           (v.fixed ? std::string("fixed") : readable(v.lo) + " .. " + readable(v.hi) + (v.scale == tune::Scale::Log ? " (log)" : "") +
+                                 (v.tied ? ", tied" : "")) +
            " |\n";
   }
   std::string m, w;

@@ -71,8 +71,7 @@ const char* kMagic = "# snarc tune history v1; ";
 
 std::string history_csv(const TuneResult& r, const std::string& fingerprint) {
   const std::size_t n = r.history.empty() ? 0 : r.history[0].e_f.size();
-  std::size_t nfree = 0;
-  for (const Variable& v : r.space) nfree += v.fixed ? 0 : 1;
+  const std::size_t ncoords = coordinates(r.space).size();
   std::string out = kMagic + fingerprint + "\n";
   std::string h = "eval,stage,rejected,reason,objective";
   for (const Variable& v : r.space) h += "," + v.name;
@@ -86,7 +85,7 @@ std::string history_csv(const TuneResult& r, const std::string& fingerprint) {
   per_joint(h, "rms_u", n);
   per_joint(h, "tv", n);
   h += ",task_rms_mm,diverged";
-  for (std::size_t k = 0; k < nfree; ++k) h += ",u[" + std::to_string(k) + "]";
+  for (std::size_t k = 0; k < ncoords; ++k) h += ",u[" + std::to_string(k) + "]";
   out += h + "\n";
   for (const Evaluation& e : r.history) {
     std::string row = std::to_string(e.index) + "," + e.stage + "," + (e.rejected ? "1" : "0") + "," + field(e.reason) +

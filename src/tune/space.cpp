@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <memory>
 #include <sstream>
 #include <stdexcept>
@@ -208,7 +209,64 @@ std::vector<Variable> make_space(const sim::Scenario& s, std::size_t index, cons
     if (v.fixed && v.scale == Scale::Log && !(v.value >= 0))
       throw std::invalid_argument(v.name + ": start value " + fmt(v.value) + " is not valid");
   }
+  detail::tie_families(space, opt, n);
   return space;
+}
+
+void detail::tie_families(std::vector<Variable>& space, const TuneOptions& opt, std::size_t joints) {
+  std::vector<std::string> alone;  // joints with their own --bound or --fix
+  for (const Bound& b : opt.bounds)
+    if (b.name.find('[') != std::string::npos) alone.push_back(b.name);
+  for (const Fix& f : opt.fixes)
+    if (f.name.find('[') != std::string::npos) alone.push_back(f.name);
+  for (const std::string& fam : opt.tie.value_or(joints >= 3 ? kAutoTie : std::vector<std::string>{})) {
+    // The common factor's range: every tied joint stays inside its own bounds.
+    std::vector<Variable*> group;
+    double flo = 0, fhi = kInf;
+    bool positive = true;
+    for (Variable& v : space) {
+      if (v.family != fam || v.fixed || std::find(alone.begin(), alone.end(), v.name) != alone.end()) continue;
+      positive = positive && v.value > 0 && std::isfinite(v.value);
+      if (!positive && opt.tie)
+        throw std::invalid_argument("--tie " + fam + ": " + v.name + " starts at " + fmt(v.value) +
+                                    "; a common factor needs positive start values");
+      group.push_back(&v);
+      // A default log range covers at least a decade either side of each start (not Lambda's:
+      // (26) and the sampled-time rule bound it), so the common factor moves a decade both ways.
+      const bool user_range = std::any_of(opt.bounds.begin(), opt.bounds.end(), [&](const Bound& b) { return b.name == fam; });
+      if (v.scale == Scale::Log && positive && !user_range && fam != "Lambda") {
+        v.lo = std::min(v.lo, v.value / 10);
+        v.hi = std::max(v.hi, v.value * 10);
+      }
+      flo = std::max(flo, v.lo / v.value);
+      fhi = std::min(fhi, v.hi / v.value);
+    }
+    if (group.size() < 2 || !positive) continue;  // the default tie skips a family it cannot tie
+    flo = std::min(flo, 1.0);
+    fhi = std::max(fhi, 1.0);
+    for (Variable* v : group) {
+      v->lo = v->value * flo;
+      v->hi = v->value * fhi;
+      v->tied = true;
+    }
+  }
+}
+
+std::vector<std::vector<std::size_t>> coordinates(const std::vector<Variable>& space) {
+  std::vector<std::vector<std::size_t>> c;
+  std::map<std::string, std::size_t> family_coord;
+  for (std::size_t k = 0; k < space.size(); ++k) {
+    const Variable& v = space[k];
+    if (v.fixed) continue;
+    if (!v.tied) {
+      c.push_back({k});
+      continue;
+    }
+    const auto [it, fresh] = family_coord.emplace(v.family, c.size());
+    if (fresh) c.emplace_back();
+    c[it->second].push_back(k);
+  }
+  return c;
 }
 
 namespace detail {

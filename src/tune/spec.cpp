@@ -11,6 +11,7 @@ TuneOptions options_from_spec(const sim::TuneSpec& t) {
   o.count_choices = t.count_choices;
   o.objective = t.objective == "task_rms"    ? Objective::TaskRms
                 : t.objective == "e_M_after" ? Objective::PeakAfter
+                : t.objective == "worst_e_f" ? Objective::WorstFinalError
                 : t.objective == "rms_u"     ? Objective::RmsU
                                              : Objective::FinalError;
   o.robust = t.robust == "worst" ? Robust::Worst : Robust::Mean;

@@ -16,6 +16,7 @@
 #include <thread>
 
 #include "snarc/sim/simulator.hpp"
+#include "snarc/tune/variables.hpp"
 #include "space.hpp"
 
 namespace snarc::tune {
@@ -31,6 +32,11 @@ std::string TuneOptions::validate() const {
   if (!(global_fraction >= 0 && global_fraction <= 1)) return "global_fraction: must be in [0, 1]";
   if (!(stability_margin > 0 && stability_margin < 2))
     return "--margin: must be in (0, 2) (forward Euler of the observer is unstable at Ts * gain >= 2)";
+  for (const std::string& t : tie.value_or(std::vector<std::string>{})) {
+    const vars::Family* f = vars::find_family(t);
+    if (!f || !f->per_joint)
+      return "--tie " + t + ": not a per-joint parameter (allowed: K1, Lambda, Gamma_W, err_M, err_knee, ctl_knee, share_fb)";
+  }
   return "";
 }
 
@@ -47,6 +53,9 @@ std::string TuneOptions::fingerprint() const {
   for (const Fix& f : fixes) o << f.name << "=" << f.value << ",";
   o << ";choices=";
   for (double c : count_choices) o << c << ",";
+  // Absent when unset (the default follows from the scenario, which the caller hashes).
+  if (tie) o << ";tie=" << (tie->empty() ? "none" : "");
+  for (const std::string& t : tie.value_or(std::vector<std::string>{})) o << t << ",";
   return o.str();
 }
 
@@ -135,7 +144,7 @@ struct Search {
   unsigned threads = 1;
   TuneResult* res = nullptr;
   Reference ref;
-  std::vector<std::size_t> free;         // indices of the free variables in the space
+  std::vector<std::vector<std::size_t>> coords;  // per search coordinate: the variables it sets
   std::map<std::vector<double>, double> memo;  // objective of points already evaluated
   detail::SupCache sups;
   std::string stage;
@@ -151,7 +160,8 @@ struct Search {
   std::vector<double> values_at(const std::vector<double>& u) const {
     std::vector<double> v;
     for (const Variable& x : res->space) v.push_back(x.value);
-    for (std::size_t k = 0; k < free.size(); ++k) v[free[k]] = detail::from_unit(res->space[free[k]], u[k]);
+    for (std::size_t k = 0; k < coords.size(); ++k)
+      for (std::size_t i : coords[k]) v[i] = detail::from_unit(res->space[i], u[k]);
     return v;
   }
 
@@ -164,6 +174,15 @@ struct Search {
       case Objective::FinalError:
         for (std::size_t j = 0; j < n; ++j) primary = std::fmax(primary, r.joints[j].e_f / safe(ref.e_f[j]));
         break;
+      case Objective::WorstFinalError: {
+        double worst_start = 0;
+        for (std::size_t j = 0; j < n; ++j) {
+          primary = std::fmax(primary, r.joints[j].e_f);
+          worst_start = std::fmax(worst_start, ref.e_f[j]);
+        }
+        primary /= safe(worst_start);
+        break;
+      }
       case Objective::TaskRms: primary = r.task_rms_mm / safe(ref.task); break;
       case Objective::PeakAfter: {
         const auto p = peak_after(r, opt->settle_time);
@@ -359,10 +378,9 @@ TuneResult tune(const sim::Scenario& s, const TuneOptions& opt) {
   st.single = &single;
   st.threads = opt.threads == 0 ? std::max(1u, std::thread::hardware_concurrency()) : opt.threads;
   for (std::size_t k = 0; k < opt.draws; ++k) st.draws.push_back(sim::draw_scenario(single, opt.seed, k));
-  for (std::size_t k = 0; k < res.space.size(); ++k)
-    if (!res.space[k].fixed) st.free.push_back(k);
+  st.coords = coordinates(res.space);
   std::vector<double> x0;
-  for (std::size_t k : st.free) x0.push_back(detail::to_unit(res.space[k], res.space[k].value));
+  for (const auto& c : st.coords) x0.push_back(detail::to_unit(res.space[c[0]], res.space[c[0]].value));
 
   // Evaluation 0: the start controller exactly as given; the objective is relative to it.
   {
@@ -412,7 +430,7 @@ TuneResult tune(const sim::Scenario& s, const TuneOptions& opt) {
   // Global stage, then the local one from the best point so far.
   const std::size_t budget = opt.max_evals > 1 ? opt.max_evals - 1 : 0;
   std::vector<double> x = x0;
-  if (st.free.empty()) {
+  if (st.coords.empty()) {
     st.stop_reason = "nothing free";
   } else {
     const std::size_t g_evals = static_cast<std::size_t>(std::floor(opt.global_fraction * static_cast<double>(budget)));

@@ -83,6 +83,9 @@ TEST(ModelCli, ShowModelPrintsAnEditableScenario) {
   EXPECT_NE(r.out.find("kind: joint_sinusoid"), std::string::npos);
   // The URDF's velocity limits do not bind here (0.3 rad x 1 rad/s < 0.5 x 2.175).
   EXPECT_NE(r.out.find("omega: [1, 1, 1]"), std::string::npos);
+  // snarc tune's objective for a model arm: the worst joint's e_f (the goal of issue 12).
+  EXPECT_NE(r.out.find("tune:"), std::string::npos);
+  EXPECT_NE(r.out.find("objective: worst_e_f"), std::string::npos);
 }
 
 TEST(ModelCli, RefusalsBeforeTheRun) {

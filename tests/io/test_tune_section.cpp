@@ -87,6 +87,7 @@ TEST(TuneSection, BadInputNamesFileLineFieldAndRange) {
       {"tune:\n  draws: 0\n", 7, "tune.draws", "an integer in 1..100000"},
       {"tune:\n  margin: 2\n", 7, "tune.margin", "(0, 2)"},
       {"tune:\n  choices: {count: [16, 999]}\n", 7, "tune.choices.count[1]", "1..256"},
+      {"tune:\n  objective: worst\n", 7, "tune.objective", "worst_e_f"},
   };
   for (const Bad& b : cases) {
     const ScenarioError e = error_of(b.tune);

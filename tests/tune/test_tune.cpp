@@ -1,6 +1,6 @@
 // snarc::tune on a short paper scenario: improvement from a detuned start, no invalid candidate
 // simulated, identical history for any thread count, resume equal to an uninterrupted run,
-// bad bounds refused.
+// bad bounds refused; tied families; the worst-joint objective.
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -141,6 +141,66 @@ TEST(Tune, ResumeGivesTheSameResult) {
   EXPECT_EQ(simulated, 1 + (full.simulated - part.simulated)) << "only the start and the new points are simulated";
   // Another fingerprint is refused.
   EXPECT_THROW(tune::parse_history_csv(part_csv, "other", 2), std::invalid_argument);
+}
+
+TEST(Tune, TiedFamiliesMoveEveryJointByOneFactor) {
+  const sim::Scenario s = short_paper();
+  tune::TuneOptions o = small_opts(12);
+  o.holdout = 0;
+  o.tie = std::vector<std::string>{"K1", "Gamma_W"};
+  const auto untied = tune::coordinates(tune::make_space(s, 0, small_opts(12)));  // 2 joints: none tied by default
+  const tune::TuneResult r = tune::tune(s, o);
+  const auto coords = tune::coordinates(r.space);
+  EXPECT_EQ(coords.size() + 2, untied.size()) << "two families of two joints: two coordinates fewer";
+  std::size_t k1 = 0, k2 = 0;
+  for (std::size_t k = 0; k < r.space.size(); ++k) {
+    if (r.space[k].name == "K1[0]") k1 = k;
+    if (r.space[k].name == "K1[1]") k2 = k;
+  }
+  ASSERT_TRUE(r.space[k1].tied && r.space[k2].tied);
+  const double ratio = r.history.front().values[k2] / r.history.front().values[k1];
+  bool moved = false;
+  for (const auto& e : r.history) {
+    EXPECT_EQ(e.u.size(), coords.size());
+    EXPECT_NEAR(e.values[k2] / e.values[k1], ratio, 1e-9 * ratio) << "evaluation " << e.index;
+    moved = moved || std::fabs(e.values[k1] / r.history.front().values[k1] - 1) > 1e-6;
+    for (std::size_t k = 0; k < r.space.size(); ++k)
+      if (!r.space[k].fixed) {
+        EXPECT_GE(e.values[k], r.space[k].lo * (1 - 1e-12)) << r.space[k].name;
+        EXPECT_LE(e.values[k], r.space[k].hi * (1 + 1e-12)) << r.space[k].name;
+      }
+  }
+  EXPECT_TRUE(moved) << "the common factor was searched";
+  // A joint with its own bound is searched alone; a scalar family cannot be tied.
+  o.bounds = {{"K1[1]", 0.05, 5}};
+  const auto space = tune::make_space(s, 0, o);
+  for (const auto& v : space)
+    if (v.family == "K1") EXPECT_FALSE(v.tied) << v.name << ": one joint left, nothing to tie";
+  o.tie = std::vector<std::string>{"kd"};
+  EXPECT_NE(o.validate().find("not a per-joint parameter"), std::string::npos);
+}
+
+TEST(Tune, WorstJointObjectiveIsRelativeToTheStartsWorstJoint) {
+  const sim::Scenario s = short_paper();
+  tune::TuneOptions o = small_opts(8);
+  o.holdout = 0;
+  o.objective = tune::Objective::WorstFinalError;
+  const tune::TuneResult r = tune::tune(s, o);
+  const auto& st = r.history.front();
+  EXPECT_NEAR(st.objective, 1 + o.weight_rms + o.weight_tv, 1e-12);
+  std::size_t checked = 0;
+  for (const auto& e : r.history) {
+    if (e.rejected || e.diverged) continue;
+    double rms = 0, tv = 0;
+    for (std::size_t j = 0; j < 2; ++j) {
+      rms += e.rms_e[j] / st.rms_e[j] / 2;
+      tv += e.tv[j] / st.tv[j] / 2;
+    }
+    // One draw: the objective is max_j e_f / max_j e_f(start) plus the weighted terms.
+    EXPECT_NEAR(e.objective - o.weight_rms * rms - o.weight_tv * tv, worst_ef(e.e_f) / worst_ef(st.e_f), 1e-9);
+    ++checked;
+  }
+  EXPECT_GT(checked, 3u);
 }
 
 TEST(Tune, BadBoundsAreRefused) {

@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <functional>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -33,6 +34,9 @@ struct Variable {
   bool fixed = false;
   Scale scale = Scale::Linear;
   std::vector<double> choices;
+  /// Searched as (start value) x one factor its whole family shares (TuneOptions::tie): the
+  /// bounds are start x [f_lo, f_hi], the same f_lo, f_hi for every tied joint of the family.
+  bool tied = false;
 };
 
 /// "--bound Lambda=5:100" (all joints) or "--bound Lambda[1]=5:100". Frees a default-fixed variable.
@@ -52,6 +56,7 @@ struct Fix {
 /// The first term of the objective (each relative to the start candidate's value).
 enum class Objective {
   FinalError,  ///< max over joints of e_f / e_f(start)   (default)
+  WorstFinalError,  ///< max over joints of e_f / (max over joints of e_f(start)): the worst joint alone
   TaskRms,     ///< task-space rms error / that of the start (planar arms)
   PeakAfter,   ///< max over joints of max|e| after settle_time / that of the start
   RmsU,        ///< max over joints of rms(u) / that of the start
@@ -78,6 +83,9 @@ struct Evaluation {
   std::size_t diverged = 0;      ///< draws that diverged
 };
 
+/// The families tied when TuneOptions::tie is unset and the arm has 3 or more joints.
+inline const std::vector<std::string> kAutoTie{"K1", "Lambda", "Gamma_W", "share_fb"};
+
 /// Objective value given to the optimiser for a rejected candidate / a diverged draw.
 inline constexpr double kRejectedObjective = 1e4;
 inline constexpr double kDivergedObjective = 1e3;
@@ -96,6 +104,11 @@ struct TuneOptions {
   std::vector<Bound> bounds;
   std::vector<Fix> fixes;
   std::vector<double> count_choices;  ///< allowed network widths l; empty = l fixed at the start's
+  /// Per-joint families searched as one common factor on the start's per-joint values ("K1",
+  /// "Lambda", ...): one search coordinate per family instead of one per joint. A joint with its
+  /// own --bound or --fix (NAME[j]) is searched or fixed alone. Unset: kAutoTie on arms of 3 or
+  /// more joints, none on fewer; an empty list ties nothing.
+  std::optional<std::vector<std::string>> tie;
   Objective objective = Objective::FinalError;
   double weight_rms = 0.2;         ///< weight of mean_j rms(e_j)/rms(e_j)(start)
   double weight_tv = 0.05;         ///< weight of mean_j TV(u_j)/TV(u_j)(start)
@@ -154,6 +167,10 @@ struct TuneResult {
 
 /// Options from a scenario's tune: section (sim::TuneSpec; defaults equal TuneOptions').
 TuneOptions options_from_spec(const sim::TuneSpec& t);
+
+/// The search coordinates of a space: for each, the indices of the variables it sets (one free
+/// variable, or every tied variable of a family), in the order of their first variable.
+std::vector<std::vector<std::size_t>> coordinates(const std::vector<Variable>& space);
 
 /// The parameter space for controller `index` of s under `opt` (bounds and fixes applied).
 /// Throws std::invalid_argument naming the variable, the value and the allowed range.
