@@ -6,10 +6,12 @@
 #
 # Environment: SNARC (binary, default build/release/bin/snarc), MODELS (default
 # "models/ur5e.xml models/panda7.xml"), TIME (search budget per arm, s, default 420), EVALS
-# (default 400), THREADS (default 2), DRAWS (default 2), HOLDOUT (default 4).
+# (default 400), THREADS (default 2), DRAWS (default 2), HOLDOUT (default 4), EXTRA (more
+# snarc tune options, e.g. "--global mlsl", default none).
 #
 # Each arm: the scenario `compare --model` builds (eq29 sized from the model: 3 periods of the
-# joint sinusoid, e_f over the last one), tuned with the default parameter space and objective.
+# joint sinusoid, e_f over the last one; its tune: section sets objective worst_e_f), tuned with
+# the default parameter space (per-joint families tied on 3+ joints, docs/tuning.md).
 # The draws: initial joint error +-0.02 rad and fresh noise seeds (a MuJoCo plant takes no
 # mass spread from uncertainty:). The goal (issue 12): worst-joint e_f on the held-out draws
 # improved >= 5x over the start, with the certificate holding and zero clamps.
@@ -23,6 +25,7 @@ EVALS=${EVALS:-400}
 THREADS=${THREADS:-2}
 DRAWS=${DRAWS:-2}
 HOLDOUT=${HOLDOUT:-4}
+EXTRA=${EXTRA:-}
 [ -x "$SNARC" ] || { echo "tune-arms: $SNARC not found; build it: cmake --build build/release --target snarc" >&2; exit 2; }
 mkdir -p "$OUT"
 for m in $MODELS; do
@@ -30,7 +33,7 @@ for m in $MODELS; do
   echo "tune-arms: $a (up to $TIME s, $EVALS evaluations)" >&2
   # A failed arm (e.g. a start that diverges) is reported, not fatal for the others.
   "$SNARC" tune --model "$m" --set uncertainty.initial_q=0.02 --time "$TIME" --evals "$EVALS" --draws "$DRAWS" \
-    --holdout "$HOLDOUT" --threads "$THREADS" -o "$OUT/$a" > "$OUT/$a.log" 2>&1 || echo "tune-arms: $a: exit $?" >&2
+    --holdout "$HOLDOUT" --threads "$THREADS" $EXTRA -o "$OUT/$a" > "$OUT/$a.log" 2>&1 || echo "tune-arms: $a: exit $?" >&2
 done
 
 /usr/bin/python3 - "$OUT" $MODELS <<'PY'

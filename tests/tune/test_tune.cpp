@@ -3,6 +3,7 @@
 // bad bounds refused; tied families; the worst-joint objective.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <cstdlib>
@@ -174,10 +175,32 @@ TEST(Tune, TiedFamiliesMoveEveryJointByOneFactor) {
   // A joint with its own bound is searched alone; a scalar family cannot be tied.
   o.bounds = {{"K1[1]", 0.05, 5}};
   const auto space = tune::make_space(s, 0, o);
-  for (const auto& v : space)
-    if (v.family == "K1") EXPECT_FALSE(v.tied) << v.name << ": one joint left, nothing to tie";
+  for (const auto& v : space) {
+    if (v.family == "K1") {
+      EXPECT_FALSE(v.tied) << v.name << ": one joint left, nothing to tie";
+    }
+  }
   o.tie = std::vector<std::string>{"kd"};
   EXPECT_NE(o.validate().find("not a per-joint parameter"), std::string::npos);
+}
+
+TEST(Tune, ArmsOfThreeOrMoreJointsTieByDefault) {
+  const char* src = std::getenv("SNARC_SOURCE_DIR");
+  const sim::Scenario s = io::load_scenario(std::string(src ? src : ".") + "/scenarios/ur5e6.yaml", {});
+  const std::size_t c = tune::find_controller(s, "");
+  tune::TuneOptions o;
+  const auto tied = tune::make_space(s, c, o);
+  std::size_t n_tied = 0;
+  for (const auto& v : tied) n_tied += v.tied ? 1 : 0;
+  EXPECT_EQ(n_tied, 4u * 6u) << "K1, Lambda, Gamma_W and share_fb of 6 joints";
+  const auto k1 = std::find_if(tied.begin(), tied.end(), [](const tune::Variable& v) { return v.name == "K1[0]"; });
+  ASSERT_NE(k1, tied.end());
+  EXPECT_LE(k1->lo, k1->value / 10 * (1 + 1e-12)) << "a decade below the start";
+  EXPECT_GE(k1->hi, k1->value * 10 * (1 - 1e-12)) << "a decade above the start";
+  o.tie = std::vector<std::string>{};
+  const auto untied = tune::make_space(s, c, o);
+  EXPECT_EQ(tune::coordinates(untied).size(), tune::coordinates(tied).size() + 4u * 5u);
+  EXPECT_NE(o.fingerprint(), tune::TuneOptions{}.fingerprint());
 }
 
 TEST(Tune, WorstJointObjectiveIsRelativeToTheStartsWorstJoint) {
