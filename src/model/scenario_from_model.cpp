@@ -384,8 +384,8 @@ std::string plan_yaml(const ModelPlan& p, double sigma_sup1) {
     << "\n    derivative_cutoff: 100\n"
     << "  - name: computed_torque\n    type: computed_torque\n    Kp: " << repeat(n, "400") << "\n    Kd: "
     << repeat(n, "40") << "\n"
-    << "tune:   # snarc tune minimises the worst joint's e_f here (docs/tuning.md \"Arms from --model\")\n"
-    << "  objective: worst_e_f\n";
+    << "tune:   # snarc tune minimises the worst joint's e_f here, global stage MLSL (docs/tuning.md \"Arms from --model\")\n"
+    << "  objective: worst_e_f\n  global: mlsl\n";
   return o.str();
 }
 

@@ -86,6 +86,7 @@ TEST(ModelCli, ShowModelPrintsAnEditableScenario) {
   // snarc tune's objective for a model arm: the worst joint's e_f (the goal of issue 12).
   EXPECT_NE(r.out.find("tune:"), std::string::npos);
   EXPECT_NE(r.out.find("objective: worst_e_f"), std::string::npos);
+  EXPECT_NE(r.out.find("global: mlsl"), std::string::npos);
 }
 
 TEST(ModelCli, RefusalsBeforeTheRun) {
