@@ -12,6 +12,7 @@
 #include <fstream>
 #include <functional>
 #include <map>
+#include <regex>
 #include <set>
 #include <sstream>
 
@@ -191,9 +192,27 @@ fs::path resolve_asset(const std::string& file, const fs::path& dir) {
   return f.is_absolute() ? f : dir / f;
 }
 
-// MJCF: skip missing mesh/texture/skin files; refuse when a skipped mesh carried inertia.
+// True when body `b` or a body above it has a joint: its inertia enters the joint-space
+// dynamics. A body welded to the world (no joint up to <worldbody>) only adds to the world.
+bool body_moves(const XMLElement* b) {
+  for (; b && std::string(b->Name()) == "body"; b = b->Parent() ? b->Parent()->ToElement() : nullptr)
+    if (b->FirstChildElement("joint") || b->FirstChildElement("freejoint")) return true;
+  return false;
+}
+
+// True when geom g has zero mass by its own or its class's mass="0" / density="0".
+bool geom_massless(const XMLElement* g, const Defaults& defs) {
+  double v = 1;
+  const std::string mass = defs.resolve(g, "geom", "mass");
+  if (!mass.empty()) return std::istringstream(mass) >> v && v == 0;
+  const std::string density = defs.resolve(g, "geom", "density");
+  return !density.empty() && std::istringstream(density) >> v && v == 0;
+}
+
+// MJCF: skip missing mesh/texture/skin files; refuse when a skipped mesh carried inertia that
+// moves (a body with a joint at or above it, no <inertial>, and a geom of non-zero mass).
 void skip_missing_assets_mjcf(XMLElement* root, const fs::path& model_dir, const std::string& main,
-                              ImportedModel& out) {
+                              const Defaults& defs, ImportedModel& out) {
   AssetDirs dirs{model_dir, model_dir};
   std::string inertiafromgeom = "auto";
   for (XMLElement* c : all(root, "compiler")) {
@@ -227,13 +246,16 @@ void skip_missing_assets_mjcf(XMLElement* root, const fs::path& model_dir, const
   }
   if (dropped_mesh.empty() && dropped_tex.empty()) return;
   // Geoms using a dropped mesh go; materials lose a dropped texture.
-  std::size_t geoms = 0;
+  std::size_t geoms = 0, static_geoms = 0;
   for (XMLElement* g : all(root, "geom")) {
     if (!g->Attribute("mesh") || !dropped_mesh.count(attr(g, "mesh"))) continue;
     XMLElement* body = g->Parent() ? g->Parent()->ToElement() : nullptr;
     const bool has_inertial = body && body->FirstChildElement("inertial");
-    if (inertiafromgeom == "true" || (inertiafromgeom != "false" && !has_inertial && body &&
-                                      std::string(body->Name()) == "body"))
+    const bool is_body = body && std::string(body->Name()) == "body";
+    const bool from_geom = inertiafromgeom == "true" || (inertiafromgeom != "false" && !has_inertial && is_body);
+    const bool moves = is_body && body_moves(body);
+    if (from_geom && !moves && is_body) ++static_geoms;
+    if (from_geom && moves && !geom_massless(g, defs))
       fail(main, "body '" + (body ? attr(body, "name") : std::string("?")) + "' takes its inertia from mesh '" +
                      attr(g, "mesh") + "', whose file is missing: add an <inertial> to the body or supply the mesh");
     g->Parent()->DeleteChild(g);
@@ -248,7 +270,10 @@ void skip_missing_assets_mjcf(XMLElement* root, const fs::path& model_dir, const
   std::ostringstream o;
   o << "skipped " << (missing + package) << " asset file(s) not found (" << package
     << " ROS package:// URIs); " << geoms
-    << " geom(s) using them dropped: their contacts are lost, the dynamics are not (every such body has an <inertial>)";
+    << " geom(s) using them dropped: their contacts are lost, the dynamics are not (every such body that moves has an"
+    << " <inertial> or the geom has no mass)";
+  if (static_geoms > 0)
+    o << "; " << static_geoms << " of them in bodies welded to the world, whose mass does not enter the dynamics";
   out.notes.push_back(o.str());
 }
 
@@ -424,6 +449,54 @@ mjModel* compile_text(const std::string& xml, const std::string& path, bool urdf
   return m;
 }
 
+// True when e or an element above it only draws the model: nothing in it enters the dynamics.
+bool draws_only(const XMLElement* e) {
+  static const std::set<std::string> kDraw{"texture", "material", "light", "camera", "visual", "skin"};
+  for (; e; e = e->Parent() ? e->Parent()->ToElement() : nullptr)
+    if (kDraw.count(e->Name())) return true;
+  return false;
+}
+
+// The element named `name` that starts on `line` of the text doc was parsed from.
+XMLElement* element_at(XMLElement* root, const std::string& name, int line) {
+  XMLElement* found = nullptr;
+  each(root, [&](XMLElement* e) {
+    if (!found && e->GetLineNum() == line && name == e->Name()) found = e;
+  });
+  return found;
+}
+
+// MJCF: what MuJoCo 2.2.2's schema check refuses inside elements that only draw the model
+// (newer texture/material/light/camera/visual attributes, a material's <layer>) is dropped, one
+// per compile as the check names it (at most 256). Anything else it refuses stays an error:
+// it may change the dynamics. The document is re-parsed from its text so line numbers match.
+void drop_newer_drawing_mjcf(XMLDocument& doc, const std::string& path, ImportedModel& out) {
+  static const std::regex kSchema(R"(unrecognized (element|attribute: '([^']+)')\s*Element '([^']+)', line ([0-9]+))");
+  std::map<std::string, std::size_t> dropped;
+  for (int pass = 0; pass < 256; ++pass) {
+    const std::string text = to_string(doc);
+    std::string err;
+    if (mjModel* m = compile_text(text, path, false, err)) {
+      mj_deleteModel(m);
+      break;
+    }
+    std::smatch g;
+    if (!std::regex_search(err, g, kSchema)) break;
+    doc.Parse(text.c_str());
+    XMLElement* e = element_at(doc.RootElement(), g[3].str(), std::stoi(g[4].str()));
+    if (!e || !draws_only(e)) break;
+    if (g[2].matched) {
+      e->DeleteAttribute(g[2].str().c_str());
+      ++dropped[g[3].str() + " " + g[2].str()];
+    } else {
+      e->Parent()->DeleteChild(e);
+      ++dropped["<" + g[3].str() + ">"];
+    }
+  }
+  for (const auto& [what, n] : dropped)
+    out.rewrites.push_back("dropped " + what + " (" + std::to_string(n) + "x; newer than MuJoCo 2.2.2, drawing only)");
+}
+
 const char* joint_type(int t) {
   switch (t) {
     case mjJNT_FREE: return "free";
@@ -475,9 +548,12 @@ ImportedModel import_model(const std::string& path) {
     Defaults defs;
     defs.collect(root);
     rewrite_newer_mjcf(root, defs, frc, out);
-    skip_missing_assets_mjcf(root, dir, path, out);
+    skip_missing_assets_mjcf(root, dir, path, defs, out);
+    drop_newer_drawing_mjcf(doc, path, out);
     with_actuators = to_string(doc);
+    root = doc.RootElement();
     remove_actuators_mjcf(root, out);
+    drop_newer_drawing_mjcf(doc, path, out);
   }
   out.xml = to_string(doc);
 
@@ -584,9 +660,10 @@ std::string import_rules_text() {
          "  - torque limits: joint actuatorfrcrange, else actuators, else URDF <limit effort>; the scenario's\n"
          "    plant.joints[i].torque_limit overrides; velocity limits from URDF <limit velocity>\n"
          "  - missing mesh/texture files and ROS package:// URIs are skipped with one note (their geoms and\n"
-         "    contacts go); a body whose inertia would come from a skipped mesh is an error\n"
+         "    contacts go); a moving body whose inertia would come from a skipped mesh is an error\n"
          "  - newer than MuJoCo 2.2.2: implicitfast -> implicit; kv, dampratio, inheritrange, gravcomp dropped;\n"
-         "    autolimits=\"true\" added when not set\n"
+         "    autolimits=\"true\" added when not set; what 2.2.2 does not know in drawing-only elements\n"
+         "    (textures, materials, lights, cameras, <visual>) dropped; anything else it does not know is an error\n"
          "  - model damping is used unless plant.joints[i].damping is given\n"
          "  - <include> files are inlined, paths relative to the including file\n";
 }

@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <memory>
 #include <string>
 
@@ -130,6 +131,42 @@ TEST(ModelImport, UrdfWithPackageMeshesAndLimits) {
   EXPECT_NEAR(im.joints[1].range_min, -1.7628, 1e-9);
   EXPECT_NEAR(im.joints[1].range_max, 1.7628, 1e-9);
   EXPECT_NEAR(im.joints[0].damping, 0.5, 1e-12);
+}
+
+TEST(ModelImport, MissingMeshesWithoutMovingMass) {
+  const auto im = import_model(data("static_mesh_base.xml"));
+  ASSERT_EQ(im.joints.size(), 2u);
+  EXPECT_TRUE(has(im.notes, "skipped 3 asset file(s)")) << (im.notes.empty() ? "" : im.notes[0]);
+  EXPECT_TRUE(has(im.notes, "1 of them in bodies welded to the world")) << (im.notes.empty() ? "" : im.notes[0]);
+  // The same base, but given a joint: its mesh mass now moves, and the import refuses.
+  std::ifstream in(data("static_mesh_base.xml"));
+  std::string xml((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string base = "<body name=\"base\" childclass=\"arm\">";
+  ASSERT_NE(xml.find(base), std::string::npos);
+  xml.replace(xml.find(base), base.size(), base + "<joint name=\"j0\" axis=\"0 0 1\"/>");
+  const fs::path moved = fs::temp_directory_path() / "snarc_static_mesh_moved.xml";
+  { std::ofstream(moved) << xml; }
+  EXPECT_NE(error_of(moved.string()).find("body 'base' takes its inertia from mesh 'base'"), std::string::npos)
+      << error_of(moved.string());
+  fs::remove(moved);
+}
+
+TEST(ModelImport, NewerDrawingOnlyMjcfIsDropped) {
+  const auto im = import_model(data("newer_drawing.xml"));
+  ASSERT_EQ(im.joints.size(), 1u);
+  EXPECT_TRUE(has(im.rewrites, "dropped texture colorspace (1x")) << im.xml;
+  EXPECT_TRUE(has(im.rewrites, "dropped <layer> (1x")) << im.xml;
+  EXPECT_TRUE(has(im.rewrites, "dropped light intensity (1x")) << im.xml;
+  // The same unknown attribute on a joint may change the dynamics: still an error.
+  std::ifstream in(data("newer_drawing.xml"));
+  std::string xml((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string joint = "<joint name=\"j\" axis=\"0 0 1\"";
+  ASSERT_NE(xml.find(joint), std::string::npos);
+  xml.replace(xml.find(joint), joint.size(), joint + " colorspace=\"sRGB\"");
+  const fs::path bad = fs::temp_directory_path() / "snarc_newer_joint.xml";
+  { std::ofstream(bad) << xml; }
+  EXPECT_NE(error_of(bad.string()).find("unrecognized attribute: 'colorspace'"), std::string::npos) << error_of(bad.string());
+  fs::remove(bad);
 }
 
 TEST(ModelImport, ClearErrors) {
