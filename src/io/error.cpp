@@ -12,7 +12,10 @@ namespace {
 std::string format(const std::string& file, int line, const std::string& field,
                    const std::string& found, const std::string& allowed, const std::string& detail) {
   std::string m = file.empty() ? std::string("<scenario>") : file;
-  if (line > 0) {
+  // A scenario built from --model FILE has no file of its own: its line is one of `show --model`.
+  if (line > 0 && file.rfind("--model ", 0) == 0) {
+    m += " (scenario line " + std::to_string(line) + ", as `snarc show " + file + "` prints it)";
+  } else if (line > 0) {
     m += ':';
     m += std::to_string(line);
   }

@@ -200,6 +200,15 @@ MujocoSim::MujocoSim(const MujocoPlantParams& p) : impl_(std::make_unique<Impl>(
     const int type = s.m->jnt_type[id];
     if (type != mjJNT_HINGE && type != mjJNT_SLIDE)
       fail(path, "joint '" + j.joint + "' is not a hinge or slide joint");
+    // A free joint above the driven joint: a floating base, outside the fixed-base model (1).
+    for (int b = s.m->jnt_bodyid[id]; b > 0; b = s.m->body_parentid[b])
+      for (int k = s.m->body_jntadr[b]; k >= 0 && k < s.m->body_jntadr[b] + s.m->body_jntnum[b]; ++k)
+        if (s.m->jnt_type[k] == mjJNT_FREE) {
+          const char* bn = mj_id2name(s.m, mjOBJ_BODY, b);
+          fail(path, "joint '" + j.joint + "' sits on a floating base: body '" + (bn ? bn : "?") +
+                         "' above it has a free joint. snarc controls fixed-base arms (the paper's model (1)); "
+                         "weld the base to the world (remove its <freejoint>) or drive an arm mounted on a fixed body");
+        }
     const int dof = s.m->jnt_dofadr[id];
     if (std::find(s.dof.begin(), s.dof.end(), dof) != s.dof.end())
       fail(path, "joint '" + j.joint + "' listed twice");

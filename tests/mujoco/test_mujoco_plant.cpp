@@ -386,6 +386,35 @@ TEST(MujocoPlant, MalformedModelMessage) {
   std::remove(path.c_str());
 }
 
+// A joint on a floating base (a free joint above it) is refused; a free object beside the arm is not.
+TEST(MujocoPlant, FloatingBaseRefused) {
+  const std::string path = ::testing::TempDir() + "snarc_floating_base.xml";
+  auto write = [&](const char* xml) {
+    std::FILE* f = std::fopen(path.c_str(), "w");
+    ASSERT_NE(f, nullptr);
+    std::fputs(xml, f);
+    std::fclose(f);
+  };
+  write("<mujoco><option timestep='0.0005'/><worldbody><body name='torso'><freejoint/><geom type='box' size='.1 .1 .1'/>"
+        "<body name='leg'><joint name='hip' axis='0 1 0'/><geom type='capsule' size='.02' fromto='0 0 0 0 0 -.3'/>"
+        "</body></body></worldbody></mujoco>");
+  auto p = bare_params(path, 1);
+  p.joints[0].joint = "hip";
+  p.joints[0].torque_limit = 10.0;
+  try {
+    sm::MujocoPlant<1> bad(p);
+    FAIL() << "no exception";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("joint 'hip' sits on a floating base: body 'torso'"), std::string::npos)
+        << e.what();
+  }
+  write("<mujoco><option timestep='0.0005'/><worldbody><body name='cube' pos='1 0 0'><freejoint/><geom type='box' size='.1 .1 .1'/></body>"
+        "<body name='leg'><joint name='hip' axis='0 1 0'/><geom type='capsule' size='.02' fromto='0 0 0 0 0 -.3'/>"
+        "</body></worldbody></mujoco>");
+  EXPECT_NO_THROW(sm::MujocoPlant<1>{p});
+  std::remove(path.c_str());
+}
+
 // advance() allocates nothing on the C++ heap (MuJoCo itself works in mjData's own stack).
 TEST(MujocoPlant, AdvanceDoesNotAllocate) {
   const sp::AnalyticPlant2Params a;
