@@ -367,6 +367,14 @@ struct UrdfLimits {
 
 void prepare_urdf(XMLElement* root, const fs::path& model_dir, const std::string& main,
                   std::map<std::string, UrdfLimits>& lim, ImportedModel& out) {
+  // A xacro file is a macro source, not a URDF: MuJoCo would only say a joint lacks its links.
+  each(root, [&](XMLElement* e) {
+    const std::string tag = e->Name();
+    if (tag.rfind("xacro:", 0) == 0)
+      fail(main, "line " + std::to_string(e->GetLineNum()) + ": <" + tag +
+                     "> is a xacro macro, not URDF: expand it first (ROS: xacro " + fs::path(main).filename().string() +
+                     " > robot.urdf) and give snarc the .urdf");
+  });
   fs::path meshdir = model_dir;
   for (XMLElement* mj : all(root, "mujoco"))
     for (XMLElement* c = mj->FirstChildElement("compiler"); c; c = c->NextSiblingElement("compiler"))

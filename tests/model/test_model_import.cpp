@@ -179,6 +179,9 @@ TEST(ModelImport, ClearErrors) {
     EXPECT_NE(std::string(e.what()).find("shoulder_pan, shoulder_lift, elbow, wrist_1, wrist_2, wrist_3"), std::string::npos)
         << e.what();
   }
+  // A xacro source, not its expanded URDF.
+  EXPECT_NE(error_of(data("arm.urdf.xacro")).find("line 4: <xacro:property> is a xacro macro, not URDF"), std::string::npos)
+      << error_of(data("arm.urdf.xacro"));
   // A body whose inertia came from a missing mesh.
   const std::string e = error_of(data("mesh_inertia.xml"));
   EXPECT_NE(e.find("body 'link' takes its inertia from mesh 'm'"), std::string::npos) << e;

@@ -1,0 +1,8 @@
+<?xml version="1.0"?>
+<!-- A xacro source (macros, properties): the import must ask for the expanded URDF. -->
+<robot xmlns:xacro="http://www.ros.org/wiki/xacro" name="arm">
+  <xacro:property name="l" value="0.3"/>
+  <link name="base"/>
+  <link name="l1"><inertial><mass value="1"/><inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial></link>
+  <joint name="j1" type="continuous"><parent link="base"/><child link="l1"/><axis xyz="0 0 ${l}"/></joint>
+</robot>
