@@ -457,6 +457,17 @@ mjModel* compile_text(const std::string& xml, const std::string& path, bool urdf
   return m;
 }
 
+// What to do about the MuJoCo load errors real robot files meet most.
+std::string load_hint(const std::string& err, bool urdf) {
+  if (err.find("mass and inertia of moving bodies must be larger than mjMINVAL") != std::string::npos)
+    return urdf ? " -- that link moves and has no mass: give it an <inertial> (a virtual link between two joints "
+                  "too), or bound every link's mass with <mujoco><compiler boundmass=\"1e-4\" "
+                  "boundinertia=\"1e-8\"/></mujoco> inside <robot>"
+                : " -- that body moves and has no mass: give it an <inertial>, or <compiler boundmass=\"1e-4\" "
+                  "boundinertia=\"1e-8\"/>";
+  return "";
+}
+
 // True when e or an element above it only draws the model: nothing in it enters the dynamics.
 bool draws_only(const XMLElement* e) {
   static const std::set<std::string> kDraw{"texture", "material", "light", "camera", "visual", "skin"};
@@ -568,7 +579,7 @@ ImportedModel import_model(const std::string& path) {
   // The dynamics model (no actuators).
   std::string err;
   mjModel* m = compile_text(out.xml, path, out.urdf, err);
-  if (!m) fail(path, "MuJoCo 2.2.2 cannot load it after the import rewrite: " + err);
+  if (!m) fail(path, "MuJoCo 2.2.2 cannot load it after the import rewrite: " + err + load_hint(err, out.urdf));
   std::unique_ptr<mjModel, void (*)(mjModel*)> hold(m, mj_deleteModel);
   const int key = m->nkey > 0 ? std::max(0, mj_name2id(m, mjOBJ_KEY, "home")) : -1;
   for (int j = 0; j < m->njnt; ++j) {

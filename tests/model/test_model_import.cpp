@@ -182,6 +182,16 @@ TEST(ModelImport, ClearErrors) {
   // A xacro source, not its expanded URDF.
   EXPECT_NE(error_of(data("arm.urdf.xacro")).find("line 4: <xacro:property> is a xacro macro, not URDF"), std::string::npos)
       << error_of(data("arm.urdf.xacro"));
+  // A moving URDF link without mass: MuJoCo's message and what to do.
+  const fs::path massless = fs::temp_directory_path() / "snarc_massless.urdf";
+  {
+    std::ofstream(massless) << "<robot name='m'><link name='base'/><link name='l1'/>"
+                               "<joint name='j1' type='continuous'><parent link='base'/><child link='l1'/>"
+                               "<axis xyz='0 0 1'/></joint></robot>";
+  }
+  EXPECT_NE(error_of(massless.string()).find("that link moves and has no mass: give it an <inertial>"), std::string::npos)
+      << error_of(massless.string());
+  fs::remove(massless);
   // A body whose inertia came from a missing mesh.
   const std::string e = error_of(data("mesh_inertia.xml"));
   EXPECT_NE(e.find("body 'link' takes its inertia from mesh 'm'"), std::string::npos) << e;
