@@ -15,6 +15,7 @@
 #include "hw_config.hpp"
 #include "indices.hpp"
 #include "instr_count.hpp"
+#include "loop_convert.hpp"
 #include "reference_table.hpp"
 #include "trace_marks.hpp"
 
@@ -114,8 +115,7 @@ class ControlLoop {
     std::int32_t counts[kN];
     board::read_encoder_counts(counts);
     core::Vec<Scalar, kN> q{};
-    for (std::size_t i = 0; i < kN; ++i)
-      q[i] = static_cast<Scalar>(static_cast<double>(home_count_[i] + counts[i]) * kRadPerCount);
+    for (std::size_t i = 0; i < kN; ++i) q[i] = to_rad_(home_count_[i] + counts[i]);
     if (k_ == 0) ctrl_.reset(q);  // the controller starts at the first measured position
     // Reference and controller step, each timed.
     ScalarReference r;
@@ -143,9 +143,7 @@ class ControlLoop {
     double e[kN], v[kN], q_true[kN];
     const bool have_truth = board::read_true_positions(q_true);
     for (std::size_t i = 0; i < kN; ++i) {
-      const double d = std::round(static_cast<double>(u[i]) * kDutyPerVolt);
-      const double dc = d > board::kDutyMax ? board::kDutyMax : (d < -board::kDutyMax ? -board::kDutyMax : d);
-      duty[i] = static_cast<std::int16_t>(dc);
+      duty[i] = duty_of_volts<board::kDutyMax, kDutyShift, kDutyNum>(u[i]);
       // Tracking error as the host simulator's indices: true angle minus q_d (both double)
       // on a simulated board; the measured angle on a real one.
       e[i] = (have_truth ? q_true[i] : static_cast<double>(q[i])) - r.q_exact[i];
@@ -181,6 +179,11 @@ class ControlLoop {
   // instructions): rad per count, and duty counts per volt.
   static constexpr double kRadPerCount = kTwoPi / hw::kCountsPerRev;
   static constexpr double kDutyPerVolt = board::kDutyMax / hw::kSupplyVolts;
+  // Both in integer arithmetic (loop_convert.hpp): duty per volt = kDutyNum 2^-kDutyShift.
+  static constexpr int kDutyShift = dyadic_shift(kDutyPerVolt);
+  static_assert(kDutyShift >= 0, "duty per volt is not a dyadic rational with a 24-bit numerator");
+  static constexpr auto kDutyNum = static_cast<std::int64_t>(kDutyPerVolt * static_cast<double>(std::int64_t{1} << kDutyShift));
+  CountsToRad to_rad_{kRadPerCount};
   std::array<double, kN> home_{}, initial_{};
   double blend_s_ = 0.0;
   bool blending_ = false;

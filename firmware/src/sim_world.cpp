@@ -36,9 +36,19 @@ pl::AnalyticPlant2Params plant_params() {
 pl::AnalyticPlant2 g_plant{plant_params()};
 pl::Encoder g_encoder[2] = {pl::Encoder{pl::EncoderParams{}}, pl::Encoder{pl::EncoderParams{}}};
 std::int64_t g_count0[2] = {0, 0};
+// The encoder counts of the current plant state, latched when the state changes (reset and
+// advance): the sample handler reads them as the Due's handler reads its decoder registers,
+// so the encoder model (a double division and floor per joint) is not in the handler's time.
+std::int32_t g_counts[2] = {0, 0};
 std::int16_t g_duty[2] = {0, 0};
 double g_t = 0.0;
 std::uint32_t g_plant_errors = 0;
+
+void latch_counts() {
+  const auto& q = g_plant.q();
+  for (std::size_t i = 0; i < 2; ++i)
+    g_counts[i] = static_cast<std::int32_t>(g_encoder[i].count(q[i]) - g_count0[i]);
+}
 
 }  // namespace
 
@@ -46,15 +56,15 @@ void set_initial_state(const std::array<double, 2>& q0, const std::array<double,
                        const std::array<double, 2>& q_zero) {
   g_plant.reset(q0, qd0);
   for (std::size_t i = 0; i < 2; ++i) g_count0[i] = g_encoder[i].count(q_zero[i]);
+  latch_counts();
   g_duty[0] = g_duty[1] = 0;
   g_t = 0.0;
   g_plant_errors = 0;
 }
 
 void read_counts(std::int32_t* counts) {
-  const auto& q = g_plant.q();
-  for (std::size_t i = 0; i < 2; ++i)
-    counts[i] = static_cast<std::int32_t>(g_encoder[i].count(q[i]) - g_count0[i]);
+  counts[0] = g_counts[0];
+  counts[1] = g_counts[1];
 }
 
 std::array<std::int16_t, 2> current_duty() { return {g_duty[0], g_duty[1]}; }
@@ -74,6 +84,7 @@ void advance() {
   g_plant.advance(g_t, hw::kSamplePeriod, u);
   if (g_plant.last_status() != pl::PlantStatus::Ok) ++g_plant_errors;
   g_t += hw::kSamplePeriod;
+  latch_counts();
 }
 
 std::array<double, 2> true_q() { return g_plant.q(); }

@@ -113,6 +113,10 @@ if(SNARC_SYSTEM_PYTHON3 AND SNARC_ARM_NM AND NOT fw_skip)
   add_dependencies(firmware_pil_test cycle_trace)
 endif()
 
+# The sample handler's integer unit conversions against the double formulas (host only).
+snarc_add_test(firmware_loop_convert_test SOURCES loop_convert_test.cpp)
+target_include_directories(firmware_loop_convert_test PRIVATE ${fw_src}/src ${PROJECT_SOURCE_DIR}/include)
+
 # The Due's timer, UART, watchdog and vector-table settings (host only).
 snarc_add_test(firmware_due_config_test SOURCES due_config_test.cpp)
 target_include_directories(firmware_due_config_test PRIVATE ${fw_src}/platform)

@@ -62,6 +62,7 @@ TEST(FirmwareReferenceTable, MatchesTheDoubleReference) {
   EXPECT_LT(near.qd_max, 2.5);
   EXPECT_LT(near.qdd_max, 8.0);
   std::printf("largest |q| %.3g rad, |qd| %.3g rad/s, |qdd| %.3g rad/s^2\n", near.q_max, near.qd_max, near.qdd_max);
+  std::printf("formats: c0 in Q%d, c1 in Q%d, c2..c5 in Q%d\n", table.frac(0), table.frac(1), table.frac(2));
   for (const Errors& e : {near, far}) {
     EXPECT_LE(e.q, kTableQError);
     EXPECT_LE(e.qd, kTableQdError);

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <random>
@@ -19,8 +20,8 @@ using snarc::core::fast::tanh_fast;
 
 // The tables are what their comments say.
 TEST(FastFixed, TablesMatchTheirDefinitions) {
-  for (int j = 0; j < 32; ++j)
-    EXPECT_NEAR(static_cast<double>(fx::kExp2Table[j]), std::ldexp(std::exp2(-j / 32.0), 31), 0.5) << j;
+  for (std::size_t j = 0; j < 256; ++j)
+    EXPECT_NEAR(static_cast<double>(fx::kExp2Table[j]), std::ldexp(std::exp2(-static_cast<double>(j) / 256.0), 31), 0.5) << j;
   for (int i = 4; i < 16; ++i)
     EXPECT_NEAR(static_cast<double>(fx::kRsqrtTable[i]), std::ldexp(1.0 / std::sqrt((i + 0.5) / 4.0), 30), 0.5);
 }
@@ -161,6 +162,36 @@ TEST(FastFixed, GainIsRoundedProduct) {
   for (float c : {0.0f, -1.0f, 1e-40f, NAN, -INFINITY}) EXPECT_EQ(fx::Gain::from(c, 20, 20).apply(12345, 1 << 30), 0) << c;
   EXPECT_TRUE(fx::Gain::from(INFINITY, 0, 0).big);
   EXPECT_EQ(fx::Gain::from(1.0f, 0, 40).apply(-3, 1 << 30), -(std::int64_t{1} << 30));
+}
+
+// ssat<B> clamps to [-2^B, 2^B - 1] (the portable form; the M3 uses its SSAT instruction).
+TEST(FastFixed, SsatClampsToTheSignedRange) {
+  for (std::int32_t x : {0, 1, -1, (1 << 25) - 1, 1 << 25, (1 << 25) + 7, -(1 << 25), -(1 << 25) - 1, INT32_MAX, INT32_MIN})
+    EXPECT_EQ(fx::ssat<25>(x), std::min(std::max(x, -(1 << 25)), (1 << 25) - 1)) << x;
+}
+
+// apply_wide (an int64 input, for s >= 33) equals the exactly rounded product (ties up), by
+// 128-bit arithmetic, for random inputs over the whole int64 range the result allows.
+__extension__ typedef __int128 Int128;  // exact reference for the 64 x 32-bit products
+
+TEST(FastFixed, WideGainIsRoundedProduct) {
+  std::mt19937_64 g(snarc::test::config().seed);
+  const std::uint64_t n = snarc::test::cases(400000);
+  std::uint64_t tested = 0;
+  for (std::uint64_t k = 0; k < n; ++k) {
+    const auto c = static_cast<float>(std::pow(10.0, snarc::test::uniform(g, -6, 6)));
+    const int fin = 30 + static_cast<int>(g() % 40), fout = static_cast<int>(g() % 50);
+    const fx::Gain gn = fx::Gain::from(c, fin, fout);
+    if (gn.big || (gn.m != 0 && gn.s < 33)) continue;
+    const auto x = static_cast<std::int64_t>(g() >> (g() % 40)) * ((g() & 1u) != 0u ? -1 : 1);
+    const Int128 p = static_cast<Int128>(x) * gn.m + (static_cast<Int128>(1) << (gn.s - 1));
+    const Int128 want = gn.m == 0 ? 0 : (p >> gn.s);
+    if (want > INT64_MAX / 2 || want < -(INT64_MAX / 2)) continue;
+    ASSERT_EQ(gn.apply_wide(x), static_cast<std::int64_t>(want)) << c << " " << x << " " << fin << " " << fout;
+    ++tested;
+  }
+  EXPECT_GT(tested, n / 4);
+  EXPECT_EQ(fx::Gain::from(0.0f, 40, 0).apply_wide(std::int64_t{1} << 50), 0);
 }
 
 // to_float_even rounds as float arithmetic (to nearest, ties to even; the exact double of

@@ -98,7 +98,7 @@ TEST(FastSaturation, LinearZoneIsExactAndSpecialValuesPass) {
 
 // The fixed-input forms used by the fixed-point signal path (fixed_signals.hpp): value_q on
 // Q26 angles (every 97th unit up to 4 (L + 9 w), both signs) within the bound plus one unit of
-// Q26, |s| <= M; value_frac on its own Q(frac) input within the bound. Saturations with
+// Q26, |s| <= M; value_frac and value_frac_q on their own Q(frac) input within the bound. Saturations with
 // M 2^26 >= 2^30 are refused by set_input_format (the controller then stays in float).
 TEST(FastSaturation, FixedInputFormsWithinTheirBounds) {
   const core::Saturation<float> cases[] = {
@@ -128,13 +128,20 @@ TEST(FastSaturation, FixedInputFormsWithinTheirBounds) {
       std::printf("value_q   M %-8g max |error| = %.3g (bound %.3g)\n", M, worst, kSaturationRelError * M + 0x1p-26);
     }
     const std::int64_t tq = f.top_q();
-    double worst = 0;
+    double worst = 0, worst_q = 0;
     for (std::int64_t x = -tq - 1000; x <= tq + 1000; x += 1 + tq / 1000003) {
       const float y = f.value_frac(x);
-      worst = std::fmax(worst, std::fabs(static_cast<double>(y) - d.value(std::ldexp(static_cast<double>(x), -f.frac))));
+      const double want = d.value(std::ldexp(static_cast<double>(x), -f.frac));
+      worst = std::fmax(worst, std::fabs(static_cast<double>(y) - want));
       ASSERT_LE(std::fabs(y), s.M) << x;
+      // The same in Q(frac), without the float (the controller's fixed-point sum of (10)).
+      const double yq = std::ldexp(static_cast<double>(f.value_frac_q(x)), -f.frac);
+      worst_q = std::fmax(worst_q, std::fabs(yq - want));
+      ASSERT_LE(std::fabs(yq), M) << x;
+      ASSERT_EQ(f.value_frac_q(-x), -f.value_frac_q(x)) << x;
     }
     EXPECT_LE(worst, kSaturationRelError * M) << s.M;
+    EXPECT_LE(worst_q, kSaturationRelError * M) << s.M;
     std::printf("value_frac M %-8g max |error| / M = %.3g (bound %.3g)\n", M, worst / M, kSaturationRelError);
   }
 }

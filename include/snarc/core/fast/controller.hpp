@@ -12,7 +12,14 @@
 //   - observer, errors, feedback, the W_hat gain and the robust term's tanh argument are fixed
 //     point (FixedSignals: Q26 angles, Q(fv) rates) for samples inside its envelope (|q|, |q_d|,
 //     |z| < 8 rad, |qd_d|, |kd Lambda int s(z)| < 16 rad/s), float as in the exact controller
-//     outside it; alpha_hat and the sum of the three terms are float;
+//     outside it; the observer states stay in fixed point between such samples; alpha_hat is
+//     float;
+//   - on the fixed-point path the three terms of (10) are summed in Q40 (kQu): the feedback
+//     term exact from the saturation's Q(f) (its top value M as floor(M 2^f) 2^-f), the network
+//     term W_hat sigma times the row's scale and the robust term alpha_hat tanh(.) each rounded
+//     once to 2^-41 V, the sum rounded once to float: |u - u_exact sum| <= ulp(u)/2 + 2^-40 +
+//     2^-f V, where the float sum had the three terms and two additions rounded to 24 bits
+//     (outside the envelope, or for gains without a Q40 form, the float sum);
 //   - a W_hat update larger than twice the bound in one step (|Ts Gamma_i r_i| > 2 wbar_i) is
 //     clipped to it (counted in gain_clip_count()); the row-ball projection rounds inwards by
 //     <= 2^-20 relative (the exact controller by 4 eps); the sigma cap engages <= 2^-20 early
@@ -50,12 +57,15 @@ class Controller {
   static constexpr int kWq = 31 - static_cast<int>(std::bit_width(N * L - 1));
   static_assert(kWq >= 16, "network too large for the fixed-point W_hat");
   static_assert(N * L >= 16, "the fixed-point update needs kWq <= 27");
+  /// Fractional bits of the fixed-point sum of the three terms of (10).
+  static constexpr int kQu = 40;
 
   /// Validate (as the exact controller) and take the parameters; on failure keep the old ones.
   [[nodiscard]] Status configure(const Params& p, std::size_t* joint = nullptr) {
     if (Status s = p.validate(joint); !ok(s)) return s;
     FixedRbf<N, L> rbf{};
     if (Status s = rbf.configure(p.network); !ok(s)) return s;
+    leave_fixed_state();  // the fixed-point states are in the old formats
     rbf_ = rbf;
     for (std::size_t i = 0; i < N; ++i) {
       esat_[i] = FastSaturation::from(p.error_sat[i]);
@@ -97,6 +107,14 @@ class Controller {
     cap1_low_ = static_cast<float>(c1 * (1.0 - 0x1p-20));
     cert_ = p.certificate();
     (void)fs_.configure(p, esat_, csat_, k1_diag_);
+    // The Q40 sum needs each term's conversion in range (apply_wide: s >= 33).
+    sum_fixed_ = fs_.enabled && !fx::Gain::from(alpha_bar_, 30, kQu).big;
+    for (std::size_t i = 0; i < N; ++i) {
+      fb_shift_[i] = kQu - csat_[i].frac;
+      net_gain_[i] = fx::Gain::from(ws_scale_[i], kWq + 30, kQu);
+      if (fb_shift_[i] < 0 || fb_shift_[i] > 32 || net_gain_[i].big || (net_gain_[i].m != 0 && net_gain_[i].s < 33))
+        sum_fixed_ = false;
+    }
     configured_ = true;
     return Status::Ok;
   }
@@ -105,6 +123,7 @@ class Controller {
   void reset(const Vec<float, N>& q0) {
     q_hat_ = q0;
     kint_ = filled<float, N>(0.0f);
+    state_fixed_ = false;
     for (auto& row : W_) row.fill(0);
     norm2_.fill(0);
     alpha_ = alpha0_;
@@ -113,7 +132,7 @@ class Controller {
     u_last_ = filled<float, N>(0.0f);
     bad_in_row_ = 0;
     steps_ = rejected_ = clamp_count_ = sigma_cap_count_ = gain_clip_count_ = fixed_steps_ = 0;
-    tm_fixed_ = false;
+    tm_fixed_ = sum_q_ = false;
     n_active_ = 0;
     sigma_scale_ = 1.0f;
     tm_ = StepTerms<float, N>{};
@@ -123,9 +142,12 @@ class Controller {
   /// One sample; same contract as snarc::core::controller_step.
   [[nodiscard]] Status step(float t, float ts, const Vec<float, N>& q, const Vec<float, N>& q_d,
                             const Vec<float, N>& qd_d, const Vec<float, N>& qdd_d, Vec<float, N>& u) {
-    // Reject untrustworthy samples: hold, then stop.
+    // Reject untrustworthy samples: hold, then stop. z = q - q_hat in float for the float
+    // state, exact in zx for the fixed-point one (which needs |q| < 8).
+    if (state_fixed_ && !FixedSignals<N>::angles_inside(q)) leave_fixed_state();
     Vec<float, N> z{};
-    if (Status s = check(t, ts, q, q_d, qd_d, qdd_d, z); !ok(s)) {
+    std::array<std::int64_t, N> zx{};
+    if (Status s = check(t, ts, q, q_d, qd_d, qdd_d, z, zx); !ok(s)) {
       if (s == Status::NotReset) {
         u = filled<float, N>(0.0f);
         return s;
@@ -151,22 +173,34 @@ class Controller {
       ts_ga_ = ts * gamma_alpha_;
       if (fs_.enabled) fs_.set_ts(ts, kd_lambda_, gw_to_fix_);
     }
-    const bool fixed = fs_.enabled && fs_.inside(q, q_d, qd_d, z, kint_);
+    // The fixed-point path inside the envelope; the observer states move with it.
+    bool fixed = false;
+    if (state_fixed_) {
+      fixed = fs_.inside_fixed(q_d, qd_d, zx);
+      if (!fixed) {
+        leave_fixed_state();
+        for (std::size_t i = 0; i < N; ++i) z[i] = q[i] - q_hat_[i];
+      }
+    } else if (fs_.enabled && fs_.inside(q, q_d, qd_d, z, kint_)) {
+      fs_.load(q_hat_, kint_);
+      state_fixed_ = fixed = true;
+      for (std::size_t i = 0; i < N; ++i) zx[i] = fs_.z_of(i, q[i]);
+    }
     tm_fixed_ = fixed;
     const std::int32_t glim = std::int32_t{1} << (kWq + 3);  // |Ts Gamma_i r_i| <= 2 wbar_i
     std::array<std::int32_t, N> G{};
-    Vec<float, N> s_z{}, qhd{}, q_hat_next{}, kint_next{};
+    Vec<float, N> s_z{}, qhd{};
     if (fixed) {
       // Fixed point (FixedSignals): observer, errors, r_hat, feedback, G and the next state.
       ++fixed_steps_;
       for (std::size_t i = 0; i < N; ++i) {
-        const auto j = fs_.run(i, q[i], q_d[i], qd_d[i], z[i], q_hat_[i], kint_[i], esat_[i], csat_[i], glim);
-        tm_.u_feedback[i] = j.u_feedback;
+        const auto j = fs_.run(i, q[i], q_d[i], qd_d[i], zx[i], esat_[i], csat_[i], glim);
+        if (sum_fixed_) {
+          uq_fb_[i] = -csat_[i].value_frac_q(j.k1v) * (std::int64_t{1} << fb_shift_[i]);
+        } else {
+          tm_.u_feedback[i] = -csat_[i].value_frac(j.k1v);
+        }
         G[i] = j.G;
-        q_hat_next[i] = j.q_hat;
-        kint_next[i] = j.kint;
-        tm_.z[i] = z[i];
-        tm_.q_hat[i] = q_hat_[i];
       }
     } else {
       float_signals(q, q_d, qd_d, z, s_z, qhd);
@@ -190,9 +224,15 @@ class Controller {
     }
     std::array<std::int64_t, N> y{};
     network_and_update(G, y);
+    const bool sum_q = fixed && sum_fixed_;
+    sum_q_ = sum_q;
     for (std::size_t i = 0; i < N; ++i) {
       const float scale = capped ? ws_scale_[i] * sigma_scale_ : ws_scale_[i];
-      tm_.u_network[i] = -(fx::to_float_signed(y[i], kWq + 30) * scale);
+      if (sum_q) {
+        uq_net_[i] = -(capped ? fx::Gain::from(scale, kWq + 30, kQu) : net_gain_[i]).apply_wide(y[i]);
+      } else {
+        tm_.u_network[i] = -(fx::to_float_signed(y[i], kWq + 30) * scale);
+      }
     }
 
     // Robust term -alpha_hat tanh(nu alpha_hat r_hat / gamma_d(t)) of (10).
@@ -207,9 +247,16 @@ class Controller {
     const float k_rob = alpha_ * nu_inv_gamma;
     if (fixed) {
       const fx::Gain kr = fx::Gain::from(k_rob, fs_.fv, 26);
+      const fx::Gain ga = fx::Gain::from(alpha_, 30, kQu);
       for (std::size_t i = 0; i < N; ++i) {
-        const float th = fx::to_float(fs_.tanh_abs_r(i, kr), 30);
-        tm_.u_robust[i] = fs_.r[i] < 0 ? alpha_ * th : -(alpha_ * th);
+        const std::uint32_t th = fs_.tanh_abs_r(i, kr);  // Q30, <= 2^30
+        if (sum_q) {
+          const std::int64_t rq = ga.apply_exact(static_cast<std::int32_t>(th));
+          uq_rob_[i] = fs_.r[i] < 0 ? rq : -rq;
+        } else {
+          const float thf = fx::to_float(th, 30);
+          tm_.u_robust[i] = fs_.r[i] < 0 ? alpha_ * thf : -(alpha_ * thf);
+        }
       }
     } else {
       for (std::size_t i = 0; i < N; ++i) tm_.u_robust[i] = -alpha_ * tanh_fast(k_rob * tm_.r_hat[i]);
@@ -217,7 +264,8 @@ class Controller {
 
     // Sum (10), then the safety clamp to the actuator limit.
     for (std::size_t i = 0; i < N; ++i) {
-      float ui = tm_.u_feedback[i] + tm_.u_network[i] + tm_.u_robust[i];
+      float ui = sum_q ? fx::to_float_signed(uq_fb_[i] + uq_net_[i] + uq_rob_[i], kQu)
+                       : tm_.u_feedback[i] + tm_.u_network[i] + tm_.u_robust[i];
       tm_.u_unclamped[i] = ui;
       if ((fx::bits(ui) & 0x7FFFFFFFu) > out_lim_bits_[i]) {
         const float lim = out_lim_[i];
@@ -244,11 +292,8 @@ class Controller {
     alpha_ = (ab >> 31) != 0u || ab > 0x7F800000u ? 0.0f : (ab > fx::bits(alpha_bar_) ? alpha_bar_ : an);
     tm_.alpha_hat = alpha_;
 
-    // Observer states to the next sample.
-    if (fixed) {
-      q_hat_ = q_hat_next;
-      kint_ = kint_next;
-    } else {
+    // Observer states to the next sample (the fixed-point ones were advanced by fs_.run).
+    if (!fixed) {
       for (std::size_t i = 0; i < N; ++i) {
         q_hat_[i] += ts * qhd[i];
         kint_[i] += ts_kdl_[i] * s_z[i];
@@ -299,9 +344,18 @@ class Controller {
     StepTerms<float, N> t = tm_;
     if (tm_fixed_) {
       for (std::size_t i = 0; i < N; ++i) {
+        t.z[i] = fx::to_float_signed(fs_.z_q[i], FixedSignals<N>::kQa);
+        t.q_hat[i] = fx::to_float_even(fs_.qhat_used[i], fs_.fv + FixedSignals<N>::kQhExtra);
         t.e[i] = fx::to_float_signed(fs_.e[i], FixedSignals<N>::kQa);
         t.r_hat[i] = fx::to_float_signed(fs_.r[i], fs_.fv);
         t.q_hat_dot[i] = fx::to_float_signed(fs_.qhd[i], fs_.fv);
+      }
+    }
+    if (sum_q_) {
+      for (std::size_t i = 0; i < N; ++i) {
+        t.u_feedback[i] = fx::to_float_signed(uq_fb_[i], kQu);
+        t.u_network[i] = fx::to_float_signed(uq_net_[i], kQu);
+        t.u_robust[i] = fx::to_float_signed(uq_rob_[i], kQu);
       }
     }
     for (std::size_t i = 0; i < N; ++i)
@@ -331,9 +385,10 @@ class Controller {
   const FixedRbf<N, L>& rbf() const { return rbf_; }
 
  private:
-  // The exact controller's check_sample, on float bit patterns where that is equivalent.
+  // The exact controller's check_sample, on float bit patterns where that is equivalent; the
+  // jump check on the exact z (zx) for the fixed-point state.
   Status check(float t, float ts, const Vec<float, N>& q, const Vec<float, N>& q_d, const Vec<float, N>& qd_d,
-               const Vec<float, N>& qdd_d, Vec<float, N>& z) const {
+               const Vec<float, N>& qdd_d, Vec<float, N>& z, std::array<std::int64_t, N>& zx) const {
     if (!initialised_) return Status::NotReset;
     const std::uint32_t tb = fx::bits(ts);
     if (!(static_cast<std::int32_t>(tb) > 0 && tb <= max_ts_bits_)) return Status::InvalidSamplePeriod;
@@ -347,10 +402,21 @@ class Controller {
     }
     if (has_t_last_ && ordered(t) < ordered(t_last_)) return Status::TimeWentBackwards;
     for (std::size_t i = 0; i < N; ++i) {
-      z[i] = q[i] - q_hat_[i];
-      if ((fx::bits(z[i]) & 0x7FFFFFFFu) > jump_bits_) return Status::MeasurementJump;
+      if (state_fixed_) {
+        zx[i] = fs_.z_of(i, q[i]);
+        if ((zx[i] < 0 ? -zx[i] : zx[i]) > fs_.jump_q) return Status::MeasurementJump;
+      } else {
+        z[i] = q[i] - q_hat_[i];
+        if ((fx::bits(z[i]) & 0x7FFFFFFFu) > jump_bits_) return Status::MeasurementJump;
+      }
     }
     return Status::Ok;
+  }
+
+  // The observer states back to the floats of the float path (when they are in fs_).
+  void leave_fixed_state() {
+    if (state_fixed_) fs_.store(q_hat_, kint_);
+    state_fixed_ = false;
   }
 
   // Signed integer with the order of the (finite) float x; -0 and +0 map to 0.
@@ -374,28 +440,28 @@ class Controller {
   }
 
   // y_i = W_i sigma (Q(kWq + 30)) with the old W_hat; then W_i += G_i sigma (rounded) on the
-  // active columns. Box: each entry clamped to the bound (its projection), norms not kept;
+  // active columns. Box: each entry clamped to [-2^kWq, 2^kWq - 1] (inside the bound, one
+  // SSAT on the M3; the top one unit of 2^-kWq below it), norms not kept;
   // balls: ||W_i||^2 kept exact in norm2_ for project(). Entries stay within 3 2^kWq and
   // sigma <= 2^30, so every product is a signed 32x32 -> 64 multiply.
   void network_and_update(const std::array<std::int32_t, N>& G, std::array<std::int64_t, N>& y) {
     const std::int64_t half = std::int64_t{1} << 31;
     if (ws_kind_ == WeightSetKind::Box) {
-      // Local copies of the gains and sums, so that they can stay in registers.
-      const std::int32_t box = std::int32_t{1} << kWq;
-      const std::array<std::int32_t, N> g = G;
-      std::array<std::int64_t, N> acc{};
+      // Row by row, so that the row's gain, sum and base stay in the M3's registers.
       const std::uint16_t* const end = active_.data() + n_active_;
-      for (const std::uint16_t* p = active_.data(); p != end; ++p) {
-        const std::size_t k = *p;
-        const auto sk = static_cast<std::int32_t>(sigma_[k]);
-        for (std::size_t i = 0; i < N; ++i) {
-          const std::int32_t w = W_[i][k];
-          acc[i] += static_cast<std::int64_t>(w) * sk;
-          const std::int32_t wn = w + static_cast<std::int32_t>((static_cast<std::int64_t>(g[i]) * sk + half) >> 32);
-          W_[i][k] = wn > box ? box : (wn < -box ? -box : wn);
+      for (std::size_t i = 0; i < N; ++i) {
+        const std::int32_t gi = G[i];
+        std::int32_t* const row = W_[i].data();
+        std::int64_t acc = 0;
+        for (const std::uint16_t* p = active_.data(); p != end; ++p) {
+          const std::size_t k = *p;
+          const auto sk = static_cast<std::int32_t>(sigma_[k]);
+          const std::int32_t w = row[k];
+          acc += static_cast<std::int64_t>(w) * sk;
+          row[k] = fx::ssat<kWq>(w + static_cast<std::int32_t>((static_cast<std::int64_t>(gi) * sk + half) >> 32));
         }
+        y[i] = acc;
       }
-      y = acc;
       return;
     }
     std::array<std::uint64_t, N> n2 = norm2_;
@@ -480,7 +546,8 @@ class Controller {
 
   // State.
   bool initialised_ = false;
-  Vec<float, N> q_hat_{}, kint_{}, u_last_{};
+  Vec<float, N> q_hat_{}, kint_{}, u_last_{};  ///< q_hat_, kint_: while !state_fixed_
+  bool state_fixed_ = false;  ///< the observer states are in fs_ (fixed point), not in q_hat_, kint_
   // Ts and its products with constants (Ts Gamma_W scaled, Ts kd Lambda, Ts gamma_alpha).
   std::uint32_t ts_bits_ = 0;
   Vec<float, N> ts_gw_{}, ts_kdl_{};
@@ -494,6 +561,11 @@ class Controller {
   std::uint64_t fixed_steps_ = 0;
   FixedSignals<N> fs_{};
   bool tm_fixed_ = false;  ///< the last step's e, r_hat, qhat_dot are in fs_
+  // The Q40 sum of (10): enabled for these parameters; used in the last step; its terms.
+  bool sum_fixed_ = false, sum_q_ = false;
+  std::array<int, N> fb_shift_{};     ///< kQu - the control saturation's frac
+  std::array<fx::Gain, N> net_gain_{};  ///< the row's scale, Q(kWq + 30) -> Q(kQu)
+  std::array<std::int64_t, N> uq_fb_{}, uq_net_{}, uq_rob_{};
   std::array<std::uint32_t, L> sigma_{};
   std::array<std::uint16_t, L> active_{};
   std::size_t n_active_ = 0;

@@ -10,13 +10,20 @@
 //   exp_neg_fast(a):  |exp_neg_fast(a) - e^-a| <= kExpNegAbsError = 1.2e-7 for a >= 0.
 //   sqrt_fast(x):     relative error <= kSqrtRelError = 1.2e-7 (1 float ulp) for x >= 0.
 //   rsqrt_fast(x), recip_fast(x): relative error <= 1.2e-7 (1 float ulp) for normal x.
-//   Gain::apply:      within half a unit of the exact product (the constant's mantissa is exact).
+//   Gain::apply:      within half a unit of the exact product (the constant's mantissa is exact);
+//                     apply_exact and apply_wide (int64 input) too, unclamped.
 //   to_float_even:    as float arithmetic (nearest, ties to even); to_fixed64: nearest.
 #pragma once
 
+#include <array>
 #include <bit>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
+#include <type_traits>
+#if defined(__ARM_FEATURE_SAT)
+#include <arm_acle.h>
+#endif
 
 namespace snarc::core::fast {
 
@@ -32,14 +39,24 @@ inline constexpr double kExpNegAbsError = 1.2e-7;
 
 namespace fx {
 
-// 2^-j/32 in Q31 (unsigned), j = 0..31 (tested against std::exp2).
-inline constexpr std::uint32_t kExp2Table[32] = {
-    0x80000000u, 0x7D41D96Eu, 0x7A92BE8Bu, 0x77F25CCEu, 0x75606374u, 0x72DC8374u, 0x70666F76u, 0x6DFDDBCCu,
-    0x6BA27E65u, 0x69540EC9u, 0x6712460Bu, 0x64DCDEC3u, 0x62B39509u, 0x60962665u, 0x5E8451D0u, 0x5C7DD7A4u,
-    0x5A82799Au, 0x5891FAC1u, 0x56AC1F75u, 0x54D0AD5Au, 0x52FF6B55u, 0x51382182u, 0x4F7A9930u, 0x4DC69CDDu,
-    0x4C1BF829u, 0x4A7A77D4u, 0x48E1E9BAu, 0x47521CC6u, 0x45CAE0F2u, 0x444C0740u, 0x42D561B4u, 0x4166C34Cu};
-// Taylor coefficients of 2^-r = e^{-r ln2} in Q31: ln2, ln2^2/2, ln2^3/6.
-inline constexpr std::uint32_t kC1 = 1488522236u, kC2 = 515882496u, kC3 = 119194166u;
+// 2^-j/256 in Q31 (unsigned, rounded), j = 0..255, from a constexpr series of e^-x in double
+// (x = j ln2 / 256 < ln2, 24 terms: remainder < 1e-22; tested against std::exp2).
+constexpr std::array<std::uint32_t, 256> exp2_table() {
+  std::array<std::uint32_t, 256> t{};
+  for (std::size_t j = 0; j < 256; ++j) {
+    const double x = static_cast<double>(j) * 0.693147180559945309417232121458 / 256.0;
+    double term = 1.0, sum = 1.0;
+    for (int n = 1; n < 24; ++n) {
+      term *= -x / n;
+      sum += term;
+    }
+    t[j] = static_cast<std::uint32_t>(sum * 2147483648.0 + 0.5);
+  }
+  return t;
+}
+inline constexpr std::array<std::uint32_t, 256> kExp2Table = exp2_table();
+// Taylor coefficients of 2^-r = e^{-r ln2} in Q31: ln2, ln2^2/2.
+inline constexpr std::uint32_t kC1 = 1488522236u, kC2 = 515882496u;
 // 2 log2(e) in Q30.
 inline constexpr std::uint32_t k2Log2eQ30 = 3098164009u;
 // log2(e) in Q30.
@@ -47,6 +64,17 @@ inline constexpr std::uint32_t kLog2eQ30 = 1549082005u;
 
 constexpr std::uint32_t bits(float x) { return std::bit_cast<std::uint32_t>(x); }
 constexpr float from_bits(std::uint32_t b) { return std::bit_cast<float>(b); }
+
+/// x clamped to [-2^B, 2^B - 1]: one SSAT where the target has it (the M3), else two compares.
+template <int B>
+constexpr std::int32_t ssat(std::int32_t x) {
+  static_assert(B >= 0 && B <= 30, "SSAT saturates to 1..31 bits plus sign");
+#if defined(__ARM_FEATURE_SAT)
+  if (!std::is_constant_evaluated()) return __ssat(x, B + 1);
+#endif
+  constexpr std::int32_t hi = (std::int32_t{1} << B) - 1, lo = -(std::int32_t{1} << B);
+  return x > hi ? hi : (x < lo ? lo : x);
+}
 
 // (a b) >> 32: a Q32 fraction times a Q31 number gives Q31 (one UMULL).
 constexpr std::uint32_t mulhi32(std::uint32_t a, std::uint32_t b) {
@@ -170,6 +198,17 @@ struct Gain {
     return (static_cast<std::int64_t>(x) * m + (std::int64_t{1} << (s - 1))) >> s;
   }
 
+  /// round(x c 2^(fout - fin)) (ties up) for an int64 x, as apply_exact: x m by a signed
+  /// 32 x 32 product of its high word and an unsigned one of its low word; needs s >= 33 (or the
+  /// zero gain) and a result within int64.
+  constexpr std::int64_t apply_wide(std::int64_t x) const {
+    if (m == 0) return 0;
+    const std::int64_t hi = static_cast<std::int64_t>(static_cast<std::int32_t>(x >> 32)) * m;
+    const auto lo = static_cast<std::int64_t>(
+        (static_cast<std::uint64_t>(static_cast<std::uint32_t>(x)) * static_cast<std::uint32_t>(m)) >> 32);
+    return (hi + lo + (std::int64_t{1} << (s - 33))) >> (s - 32);
+  }
+
   /// round(x c 2^(fout - fin)) (ties up) clamped to [-lim, lim]; lim <= 2^62, and <= 2^30 if big.
   constexpr std::int64_t apply(std::int32_t x, std::int64_t lim) const {
     if (big) return x > 0 ? lim : (x < 0 ? -lim : 0);
@@ -178,19 +217,18 @@ struct Gain {
   }
 };
 
-/// 2^-x in Q30 for x = b 2^-24 >= 0: 2^-i by a shift, 2^-j/32 from the table, 2^-r
-/// (r < 1/32) by a cubic Taylor polynomial (remainder <= (ln2/32)^4/24 = 9.2e-9 relative).
-/// Result within 12 units of 2^-30 of the exact value (the Taylor remainder, 9.9 units, plus
+/// 2^-x in Q30 for x = b 2^-24 >= 0: 2^-i by a shift, 2^-j/256 from the table, 2^-r
+/// (r < 1/256) by a quadratic Taylor polynomial (remainder <= (ln2/256)^3/6 = 3.3e-9 relative,
+/// 3.6 units). Result within 12 units of 2^-30 of the exact value (the remainder plus
 /// rounding); 0 once x >= 31.
 constexpr std::uint32_t exp2_neg_q24(std::uint32_t b) {
   const std::uint32_t i = b >> 24;
   if (i >= 31u) return 0u;
   const std::uint32_t f = b & 0xFFFFFFu;
-  const std::uint32_t u = (f & 0x7FFFFu) << 8;  // r = (f mod 2^19) 2^-24 in Q32, r < 2^-5
-  std::uint32_t p = kC2 - mulhi32(u, kC3);
-  p = kC1 - mulhi32(u, p);
+  const std::uint32_t u = (f & 0xFFFFu) << 8;  // r = (f mod 2^16) 2^-24 in Q32, r < 2^-8
+  std::uint32_t p = kC1 - mulhi32(u, kC2);
   p = 0x80000000u - mulhi32(u, p);  // 2^-r in Q31
-  const auto v = static_cast<std::uint32_t>((static_cast<std::uint64_t>(kExp2Table[f >> 19]) * p) >> 32);
+  const auto v = static_cast<std::uint32_t>((static_cast<std::uint64_t>(kExp2Table[f >> 16]) * p) >> 32);
   return (v + ((1u << i) >> 1)) >> i;
 }
 

@@ -121,7 +121,11 @@ class FixedRbf {
         d2 += static_cast<std::int64_t>(d) * d;
       }
       if (d2 >= thresh_[k]) continue;
-      const auto dd = static_cast<std::uint32_t>(static_cast<std::uint64_t>(d2) >> shift_[k]);
+      // d2 < thresh_k <= 2^(32 + shift_k) (shift_k <= 31): d2 >> shift_k fits 32 bits, so two
+      // 32-bit shifts of its words give it.
+      const auto u2 = static_cast<std::uint64_t>(d2);
+      const unsigned sh = shift_[k];
+      const std::uint32_t dd = (static_cast<std::uint32_t>(u2) >> sh) | ((static_cast<std::uint32_t>(u2 >> 32) << 1) << (31 - sh));
       sigma[k] = static_cast<std::uint32_t>((static_cast<std::uint64_t>(dd) * mult_[k]) >> 32);
       idx[n++] = static_cast<std::uint16_t>(k);
     }

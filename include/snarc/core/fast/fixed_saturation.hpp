@@ -104,6 +104,15 @@ struct FastSaturation {
     return x < 0 ? -r : r;
   }
 
+  /// value_frac in Q(frac), without the float: x for |x| <= L, floor(M 2^frac) from L + 9 w
+  /// on (value_frac: M itself, 2^-frac more at most).
+  std::int64_t value_frac_q(std::int64_t x) const {
+    const std::uint64_t ax = x < 0 ? 0u - static_cast<std::uint64_t>(x) : static_cast<std::uint64_t>(x);
+    if (ax <= static_cast<std::uint64_t>(Lq)) return x;
+    const std::int64_t r = ax >= static_cast<std::uint64_t>(top_q()) ? Mq : branch_q(static_cast<std::uint32_t>(ax));
+    return x < 0 ? -r : r;
+  }
+
   /// The constants of value_q for inputs in Q(fin); false (not supported) when M 2^fin >= 2^30
   /// or |frac - fin| > 30.
   bool set_input_format(int fin) {

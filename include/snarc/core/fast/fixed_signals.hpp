@@ -2,11 +2,18 @@
 // error, r_hat (13), the feedback term -s(K1 (qd_o - qd_r)) of (10), the W_hat gain
 // Ts Gamma_W r_hat of (11), the robust term's tanh argument and the observer's next state.
 // Integer arithmetic only, between one conversion of each float input and one of each output.
+// The observer states q_hat and k_d Lambda int s(z) stay here in fixed point between steps
+// (load / store convert them to and from the controller's floats when the controller enters
+// or leaves the envelope), so z = q - q_hat is exact and no state is rounded to float per step.
 //
 // Formats and ranges (the envelope; a sample outside it takes the float path of the
 // controller, which is the exact controller's arithmetic in float):
-//   angles q, q_d, z = q - q_hat, e = q - q_d, s(z), s(e), q_hat:  Q26, |q|, |q_d|, |z| < 8 rad
-//     (so |e| < 16 rad < 2^30 units);
+//   angles q, q_d, z = q - q_hat, e = q - q_d, s(z), s(e):  Q26, |q|, |q_d|, |z| < 8 rad
+//     (so |e| < 16 rad < 2^30 units); z exact in Q(fv + 26) (q's float value minus the state),
+//     then rounded to Q26;
+//   states: q_hat in Q(fv + 26) and k_d Lambda int s(z) in Q(fv + 20), int64; inside the
+//     envelope |q_hat| < 16, |k_d Lambda int s(z)| < 16, and one step adds at most
+//     Ts 2^(31 - fv) <= 2^(31 - fv) rad to q_hat, so |q_hat| 2^(fv + 26) < 2^58;
 //   rates qd_d, k_d Lambda int s(z), dq = qhat_dot - qd_d, qhat_dot, a, r_hat, v = qd_o - qd_r:
 //     Q(fv), |qd_d|, |k_d Lambda int s(z)| < 16 rad/s, fv the largest with
 //     Vb 2^fv <= 2^31 (1 - 2^-7), Vb = 32 + k_d Z + Lambda_i (2 min(Z, M_e) + min(16, M_e)),
@@ -21,9 +28,14 @@
 //   angles 2^-27 rad per conversion (7.5e-9), rates 2^-(fv+1) per conversion or product plus
 //   Lambda_i (2 2^-27 + 3e-7 M_e) from the saturations of e and z: at the scenario's gains
 //   (Lambda = 20, fv = 22) |delta r_hat| <= 1e-6 rad/s, |delta u_feedback| <= K1 1e-6 V.
-//   Not bounded here: the states q_hat and k_d Lambda int s(z) are rounded to float at the end
-//   of each step, as in the float path. tests/core/fast/test_fast_controller.cpp bounds the
-//   whole controller against Controller<double>.
+//   The states: per step 2^-(fv+27) rad on q_hat and 2^-(fv+21) rad/s on k_d Lambda int s(z)
+//   (the rounded Ts products; at fv = 22, 1.8e-15 and 1.1e-13: over 10^6 steps below 2e-9 and
+//   1.1e-7), in place of the float path's rounding of each state to 24 bits in every step
+//   (1.2e-7 rad at |q_hat| = 2 rad); converted to float (nearest, ties to even) only when the
+//   controller leaves the envelope and for terms(). The jump check on z is exact
+//   (|q - q_hat| > jump_limit) where the float path tests the float-rounded difference.
+//   tests/core/fast/test_fast_controller.cpp bounds the whole controller against
+//   Controller<double>.
 // Enabled by configure() only if every format fits: K1 diagonal, the control saturation
 // bounded, M_e < 16, fv >= 12, no constant gain saturating, max_sample_period <= 1 s.
 #pragma once
@@ -49,18 +61,20 @@ struct FixedSignals {
 
   bool enabled = false;
   int fv = 0;  ///< rates in Q(fv)
-  // The states between steps are floats; inside a step q_hat is int64 in Q(fv + 26) and
-  // kd Lambda int s(z) in Q(fv + 20): both exact for the float state, so rounding happens once,
-  // to float (ties to even), as in the float path.
+  // The states q_hat in Q(fv + 26) and kd Lambda int s(z) in Q(fv + 20) (exact for a float
+  // state loaded from the float path).
   static constexpr int kQhExtra = 26, kKiExtra = 20;
+  std::array<std::int64_t, N> qhat_q{}, kint_q{};
+  std::int64_t jump_q = 0;  ///< jump_limit in Q(fv + 26) (truncated; saturated at 2^62)
   std::array<fx::Gain, N> lambda{}, k1{};  ///< Q26 -> Q(fv); Q(fv) -> control saturation's Q(frac)
   fx::Gain kd{};                           ///< Q26 -> Q(fv)
   // Products with Ts (set_ts): q_hat step Q(fv) -> Q(fv + 26), integral step Q26 -> Q(fv + 20),
   // W_hat gain Q(fv) -> Q2 of the bound.
   fx::Gain ts{};
   std::array<fx::Gain, N> ts_kdl{}, ts_gw{};
-  // Signals of the last run(): e (Q26), r_hat and qhat_dot (Q(fv)).
-  std::array<std::int32_t, N> e{}, r{}, qhd{};
+  // Signals of the last run(): e and z (z_q; Q26), r_hat and qhat_dot (Q(fv)), the q_hat it used.
+  std::array<std::int32_t, N> e{}, z_q{}, r{}, qhd{};
+  std::array<std::int64_t, N> qhat_used{};
 
   /// Formats for the parameters (saturations already built); false: the float path only.
   template <std::size_t L>
@@ -90,6 +104,8 @@ struct FixedSignals {
       big = big || fx::Gain::from(2.0f * p.safety.max_sample_period * p.kd * p.Lambda[i], kQa, fv + kKiExtra).big;
     }
     big = big || fx::Gain::from(2.0f * p.safety.max_sample_period, fv, fv + kQhExtra).big;
+    const double jq = std::ldexp(static_cast<double>(p.safety.jump_limit), fv + kQhExtra);
+    jump_q = jq < 0x1p62 ? static_cast<std::int64_t>(jq) : std::int64_t{1} << 62;
     enabled = !big;
     return enabled;
   }
@@ -116,21 +132,62 @@ struct FixedSignals {
     return a < kAngleEnv && v < kRateEnv;
   }
 
-  /// Joint i: the feedback term, the W_hat gain G (clamped to +-glim <= 2^30) and the observer's
-  /// next state (q_hat, kint) as floats; e, r_hat, qhat_dot kept in e, r, qhd. Inputs inside
-  /// the envelope.
+  /// |q_i| < 8 for every joint (float bits): z of the fixed-point state can be formed.
+  static bool angles_inside(const Vec<float, N>& q) {
+    for (std::size_t i = 0; i < N; ++i)
+      if ((fx::bits(q[i]) & 0x7FFFFFFFu) >= kAngleEnv) return false;
+    return true;
+  }
+
+  /// z_i = q_i - q_hat_i exactly, Q(fv + 26), for |q_i| < 8 and the fixed-point state.
+  std::int64_t z_of(std::size_t i, float q) const { return fx::to_fixed64(q, fv + kQhExtra) - qhat_q[i]; }
+
+  /// inside() for the fixed-point state: q by angles_inside, z exact (z_of).
+  bool inside_fixed(const Vec<float, N>& q_d, const Vec<float, N>& qd_d, const std::array<std::int64_t, N>& zx) const {
+    std::uint32_t a = 0, v = 0;
+    bool states = true;
+    for (std::size_t i = 0; i < N; ++i) {
+      const std::uint32_t bd = fx::bits(q_d[i]) & 0x7FFFFFFFu, bv = fx::bits(qd_d[i]) & 0x7FFFFFFFu;
+      a = bd > a ? bd : a;
+      v = bv > v ? bv : v;
+      const std::int64_t az = zx[i] < 0 ? -zx[i] : zx[i], ak = kint_q[i] < 0 ? -kint_q[i] : kint_q[i];
+      states = states && az < (std::int64_t{8} << (fv + kQhExtra)) && ak < (std::int64_t{16} << (fv + kKiExtra));
+    }
+    return states && a < kAngleEnv && v < kRateEnv;
+  }
+
+  /// The float states (inside the envelope: |q_hat| < 16, |kint| < 16) to the fixed-point ones.
+  void load(const Vec<float, N>& q_hat, const Vec<float, N>& kint) {
+    for (std::size_t i = 0; i < N; ++i) {
+      qhat_q[i] = fx::to_fixed64(q_hat[i], fv + kQhExtra);
+      kint_q[i] = fx::to_fixed64(kint[i], fv + kKiExtra);
+    }
+  }
+
+  /// The fixed-point states rounded to float (nearest, ties to even), for the float path.
+  void store(Vec<float, N>& q_hat, Vec<float, N>& kint) const {
+    for (std::size_t i = 0; i < N; ++i) {
+      q_hat[i] = fx::to_float_even(qhat_q[i], fv + kQhExtra);
+      kint[i] = fx::to_float_even(kint_q[i], fv + kKiExtra);
+    }
+  }
+
+  /// Joint i: the control saturation's input K1 v in its Q(frac) (the feedback term of (10) is
+  /// -s(k1v)) and the W_hat gain G (clamped to +-glim <= 2^30); the observer's
+  /// states advanced to the next sample in qhat_q, kint_q; e, z, r_hat, qhat_dot kept in e, z_q,
+  /// r, qhd. Inputs inside the envelope, zx = z_of(i, q).
   struct Joint {
-    float u_feedback, q_hat, kint;
+    std::int64_t k1v;
     std::int32_t G;
   };
-  Joint run(std::size_t i, float q, float q_d, float qd_d, float z, float q_hat, float kint,
-            const FastSaturation& es, const FastSaturation& cs, std::int32_t glim) {
-    const std::int32_t zq = fx::to_fixed(z, kQa, 1 << 30);
+  Joint run(std::size_t i, float q, float q_d, float qd_d, std::int64_t zx, const FastSaturation& es,
+            const FastSaturation& cs, std::int32_t glim) {
+    const auto zq = static_cast<std::int32_t>((zx + (std::int64_t{1} << (fv - 1))) >> fv);  // |z| < 8: Q26
     const std::int32_t eq = fx::to_fixed(q, kQa, 1 << 30) - fx::to_fixed(q_d, kQa, 1 << 30);
     const std::int32_t sz = es.value_q(zq);
     const auto ls = static_cast<std::int32_t>(lambda[i].apply_exact(sz));
     // (15)-(16): dq = qhat_dot - qd_d = kd Lambda int s(z) + Lambda s(z) + kd z.
-    const std::int64_t k64 = fx::to_fixed64(kint, fv + kKiExtra);  // |kint| < 16: < 2^(fv + 24)
+    const std::int64_t k64 = kint_q[i];  // |kint| < 16: < 2^(fv + 24)
     const auto kq = static_cast<std::int32_t>((k64 + (std::int64_t{1} << (kKiExtra - 1))) >> kKiExtra);
     const auto dq = static_cast<std::int32_t>(kq + ls + kd.apply_exact(zq));
     const std::int32_t qh = fx::to_fixed(qd_d, fv, 0x7FFFFFFF) + dq;
@@ -138,18 +195,17 @@ struct FixedSignals {
     const auto a = static_cast<std::int32_t>(dq + lambda[i].apply_exact(es.value_q(eq)));
     const std::int32_t rr = a + ls, v = a - ls;
     e[i] = eq;
+    z_q[i] = zq;
     r[i] = rr;
     qhd[i] = qh;
     Joint j{};
-    j.u_feedback = -cs.value_frac(k1[i].apply(v, cs.top_q()));  // (10)
+    j.k1v = k1[i].apply(v, cs.top_q());  // (10): u_feedback = -s(k1v)
     j.G = static_cast<std::int32_t>(ts_gw[i].apply(rr, glim));   // (11): Ts Gamma_i r_i
-    // Next state: q_hat + Ts qhat_dot, kd Lambda int s(z) + Ts kd Lambda s(z).
-    const std::int64_t qn = fx::to_fixed64(q_hat, fv + kQhExtra) + ts.apply_exact(qh);  // |q_hat| < 16
-    // Rounded once, to float with ties to even, as the float path: a coarser intermediate or
-    // ties away from zero would push both states away from zero every step (a bias the
-    // observer and the W_hat update integrate).
-    j.q_hat = fx::to_float_even(qn, fv + kQhExtra);
-    j.kint = fx::to_float_even(k64 + ts_kdl[i].apply_exact(sz), fv + kKiExtra);
+    // Next state: q_hat + Ts qhat_dot, kd Lambda int s(z) + Ts kd Lambda s(z), each product
+    // rounded to nearest (a biased rounding would push both states one way every step).
+    qhat_used[i] = qhat_q[i];
+    qhat_q[i] += ts.apply_exact(qh);
+    kint_q[i] = k64 + ts_kdl[i].apply_exact(sz);
     return j;
   }
 
