@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # What the output costs (issue 17 "output that costs little", issue 15 point 4), not in CI:
 #  1. a 60 s paper `compare` (the default scenario, 7 controllers) and a 60 s 6-DOF `compare`
-#     (builtin:ur5e6, MuJoCo, 4 controllers) with default options: bytes on disk (series,
-#     report.html, SVG and PNG figures), wall and CPU time without -o and with it, so the share
+#     (builtin:ur5e6, MuJoCo, 4 controllers) with default options: bytes on disk (series and
+#     the reference file, report.html, SVG and PNG figures), wall and CPU time without -o and with it, so the share
 #     of the run spent writing (with the figures, and without them: PATH without gnuplot);
 #  2. peak RSS of one controller (eq29) with -o at 60 s and 600 s.
 # With BEFORE=/path/to/other/snarc, every measurement alternates the two binaries and both are
@@ -31,7 +31,7 @@ timed() {
 # Median of the numbers on stdin.
 median() { sort -g | awk '{v[NR] = $1} END {print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2}'; }
 load() { cut -d' ' -f1 /proc/loadavg; }
-bytes_of() { cat "$@" 2>/dev/null | wc -c; }
+bytes_of() { { cat "$@" 2>/dev/null || true; } | wc -c; }  # missing files count 0
 
 echo "machine: $(lscpu | sed -n 's/^Model name: *//p'), $(nproc) CPUs, load average $(cut -d' ' -f1-3 /proc/loadavg)"
 for b in "${!BINS[@]}"; do echo "snarc (${NAMES[$b]}): ${BINS[$b]}"; done
@@ -50,7 +50,7 @@ measure() {
       timed "${BINS[$b]}" "$@" "${EXTRA[@]}" -o "$W/out" >> "$W/m$b.1"
       timed env PATH=/nonexistent "${BINS[$b]}" "$@" "${EXTRA[@]}" -o "$W/out_nofig" >> "$W/m$b.2"
       if [ "$i" = 0 ]; then
-        echo "$(du -sb "$W/out" | cut -f1) $(bytes_of "$W/out"/series_*) $(bytes_of "$W/out/report.html") $(bytes_of "$W/out"/*.svg) $(bytes_of "$W/out"/*.png)" > "$W/s$b"
+        echo "$(du -sb "$W/out" | cut -f1) $(bytes_of "$W/out"/series_* "$W/out"/reference.*) $(bytes_of "$W/out/report.html") $(bytes_of "$W/out"/*.svg) $(bytes_of "$W/out"/*.png)" > "$W/s$b"
       fi
     done
   done
@@ -79,7 +79,7 @@ for d in 60 600; do
   for b in "${!BINS[@]}"; do
     rm -rf "$W/rss"
     read -r w c m < <(timed env PATH=/nonexistent "${BINS[$b]}" run builtin:paper_scara --controller eq29 --set timing.duration=$d "${EXTRA[@]}" -o "$W/rss")
-    s=$(bytes_of "$W/rss"/series_*)
+    s=$(bytes_of "$W/rss"/series_* "$W/rss"/reference.*)
     awk -v d="$d" -v bin="${NAMES[$b]}" -v w="$w" -v c="$c" -v m="$m" -v s="$s" 'BEGIN { printf "| %d s | %s | %.2f | %.2f | %.1f | %.1f |\n", d, bin, w, c, m / 1024, s / 1e6 }'
   done
 done

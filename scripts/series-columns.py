@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """What each column of a series file costs (issue 17 "output that costs little"), not in CI.
 
-usage: series-columns.py SERIES_FILE [SERIES_FILE ...]   (series_<controller>.csv or .csv.gz)
+usage: series-columns.py SERIES_FILE [SERIES_FILE ...]   (series_<controller>.csv or .csv.gz,
+       or reference.csv[.gz]: any snarc CSV)
 
 Per column: characters per row (with its comma), the gzip bytes of the column alone, and its
 share of the file: the gzip size of the whole file minus that of the file without the column

@@ -30,8 +30,10 @@ namespace {
 // The names a run output uses besides the figures (checked against the folder up front).
 std::vector<std::string> output_names(const sim::Scenario& s, const SeriesOptions& so) {
   std::vector<std::string> n{"indices.json", "table.md", "scenario.yaml", "report.html"};
-  if (so.mode != SeriesOptions::Mode::None)
+  if (so.mode != SeriesOptions::Mode::None) {
     for (const auto& c : s.controllers) n.push_back(series_file_name(c.name, so));
+    n.push_back(reference_file_name(so));
+  }
   return n;
 }
 
@@ -126,6 +128,7 @@ int simulate_and_report(const sim::Scenario& s, const std::string& out_dir, cons
   std::vector<sim::RunResult> runs;
   try {
     runs = sim::simulate_all(s, opt);
+    if (!stop_flag().load()) sink.finish();
   } catch (const std::runtime_error& e) {
     // A failed series write: the staging goes with `out`, the folder keeps its old output.
     if (!out) throw;

@@ -313,6 +313,45 @@ class Keeper {
   sim::Series kept_;
 };
 
+// One series file being filled: the piece in hand (buf[0, len) is text, the rest room for one
+// row), handed to the file at `piece` bytes.
+struct Stream {
+  std::unique_ptr<SeriesFile> file;
+  std::string path, buf;
+  std::size_t len = 0, row_room = 0, piece = kPiece;
+
+  void open(std::string where, bool gz, const std::vector<std::string>& head, std::size_t piece_bytes) {
+    path = std::move(where);
+    piece = piece_bytes;
+    file = std::make_unique<SeriesFile>(path, gz);
+    buf.clear();
+    for (std::size_t c = 0; c < head.size(); ++c) buf += (c > 0 ? "," : "") + head[c];
+    buf += '\n';
+    len = buf.size();
+    row_room = head.size() * (kMaxFieldChars + 1) + 1;
+    buf.resize(std::max(len, piece) + row_room);
+  }
+  char* at() { return buf.data() + len; }
+  // The row written from at() to p is complete.
+  void done(char* p) {
+    len = static_cast<std::size_t>(p - buf.data());
+    if (len < piece) return;
+    buf.resize(len);
+    file->write(std::move(buf));
+    buf = std::string(piece + row_room, '\0');
+    len = 0;
+  }
+  // The last piece, then finished, flushed, closed and renamed onto path.
+  void place() {
+    buf.resize(len);
+    file->write(std::move(buf));
+    buf = std::string();
+    len = 0;
+    file->place();
+    file.reset();
+  }
+};
+
 }  // namespace
 
 SeriesOptions parse_series_options(const std::string& series, const std::string& format, const std::string& precision) {
@@ -349,6 +388,10 @@ std::string series_file_name(const std::string& controller, const SeriesOptions&
   return "series_" + controller + (o.format == SeriesOptions::Format::CsvGz ? ".csv.gz" : ".csv");
 }
 
+std::string reference_file_name(const SeriesOptions& o) {
+  return o.format == SeriesOptions::Format::CsvGz ? "reference.csv.gz" : "reference.csv";
+}
+
 std::vector<ColumnFormat> series_column_formats(const sim::Scenario& s, const SeriesOptions& o) {
   // Column kinds: t, q, q_d, e, q_meas, q_hat, q_hat_dot, u_cmd, u_applied, w_norm, alpha, task.
   if (o.precision == SeriesOptions::Precision::Exact) return std::vector<ColumnFormat>(12, ColumnFormat{});
@@ -372,7 +415,9 @@ std::vector<ColumnFormat> series_column_formats(const sim::Scenario& s, const Se
 double estimate_series_bytes(const sim::Scenario& s, const SeriesOptions& o) {
   if (o.mode == SeriesOptions::Mode::None) return 0;
   const double n = static_cast<double>(s.joints());
-  const double fields = 2.0 + 9.0 * n + (n == 2 ? 4.0 : 0.0);
+  // Per controller t, 8 per joint, alpha (x, y); the reference once: t, q_d (x_d, y_d).
+  const double task = n == 2 ? 2.0 : 0.0;
+  const double fields = (2.0 + 8.0 * n + task) * static_cast<double>(s.controllers.size()) + 1.0 + n + task;
   const double rows = std::ceil(s.duration / s.sample_period / static_cast<double>(o.every));
   // Bytes per field with its comma: shortest round-trip text ~12; at the resolution ~10;
   // gzip: measured 2.5x-3x smaller on the shipped scenarios, estimated at half to stay safe.
@@ -380,7 +425,7 @@ double estimate_series_bytes(const sim::Scenario& s, const SeriesOptions& o) {
                                ? 12.0
                                : (o.precision == SeriesOptions::Precision::Digits ? o.digits + 5.0 : 10.0);
   const double ratio = o.format == SeriesOptions::Format::CsvGz ? 0.5 : 1.0;
-  return rows * fields * per_field * ratio * static_cast<double>(s.controllers.size());
+  return rows * fields * per_field * ratio;
 }
 
 struct SeriesOutput::Impl {
@@ -391,18 +436,18 @@ struct SeriesOutput::Impl {
   std::vector<ColumnFormat> fmt;
   std::string u_unit;
   sim::SeriesLayout lay;
-  std::string path;
-  std::unique_ptr<SeriesFile> file;
-  std::string buf;      // the piece being filled: buf[0, len) is text, the rest room for a row
-  std::size_t len = 0;
-  std::size_t row_room = 0;  // the longest text one row can take
+  Stream series;
+  // The reference, written once: each sample k from the first run that reaches it (runs that
+  // stopped early leave the rest to the next one), placed by finish().
+  Stream reference;
+  std::size_t ref_next = 0;
   Keeper keeper;
 };
 
 SeriesOutput::SeriesOutput(const sim::Scenario& s, const SeriesOptions& o, std::function<std::string()> folder,
                            std::function<void(const sim::RunResult&)> ended)
     : impl_(new Impl{s, o, std::move(folder), std::move(ended), series_column_formats(s, o), s.plant.motors_enabled ? "V" : "N m",
-                     {}, {}, nullptr, {}, 0, 0, {}}) {
+                     {}, {}, {}, 0, {}}) {
   if (o.mode == SeriesOptions::Mode::None) impl_->folder = nullptr;
 }
 
@@ -412,66 +457,75 @@ void SeriesOutput::begin(const sim::SeriesLayout& layout) {
   Impl& m = *impl_;
   m.lay = layout;
   m.keeper.begin(layout);
-  m.file.reset();
-  m.buf.clear();
-  m.len = 0;
+  m.series.file.reset();
   if (!m.folder) return;
-  m.path = m.folder() + "/" + series_file_name(layout.controller, m.opt);
-  m.file = std::make_unique<SeriesFile>(m.path, m.opt.format == SeriesOptions::Format::CsvGz);
-  const std::vector<std::string> head = report::series_csv_header(layout.joints, layout.has_task, m.u_unit,
-                                                                        report::joint_names(m.scenario));
-  for (std::size_t c = 0; c < head.size(); ++c) m.buf += (c > 0 ? "," : "") + head[c];
-  m.buf += '\n';
-  m.len = m.buf.size();
-  m.row_room = head.size() * (kMaxFieldChars + 1) + 1;
-  m.buf.resize(std::max(m.len, kPiece) + m.row_room);
+  const bool gz = m.opt.format == SeriesOptions::Format::CsvGz;
+  const std::vector<std::string> names = report::joint_names(m.scenario);
+  const std::string dir = m.folder();
+  m.series.open(dir + "/" + series_file_name(layout.controller, m.opt), gz,
+                report::series_csv_header(layout.joints, layout.has_task, m.u_unit, names), kPiece);
+  // Its rows are about a fifth of a controller's: smaller pieces keep the memory in flight small.
+  if (!m.reference.file && m.ref_next == 0)
+    m.reference.open(dir + "/" + reference_file_name(m.opt), gz,
+                     report::reference_csv_header(layout.joints, layout.has_task, names), kPiece / 4);
 }
 
 void SeriesOutput::row(const sim::SampleRow& r) {
   Impl& m = *impl_;
   m.keeper.current_k_ = r.k;
   m.keeper.add(r);
-  if (!m.file || r.k % m.opt.every != 0) return;
-  // Straight into the piece (room for one row is always left), handed on at kPiece bytes.
+  if (!m.series.file || r.k % m.opt.every != 0) return;
+  // Straight into the piece (room for one row is always left), handed on at its size.
   const std::size_t n = m.lay.joints;
-  char* const start = m.buf.data();
-  char* p = put_field(start + m.len, r.t, m.fmt[0]);
-  const double* cols[] = {r.q, r.q_d, r.e, r.q_meas, r.q_hat, r.q_hat_dot, r.u_cmd, r.u_applied, r.w_norm};
-  for (std::size_t c = 0; c < 9; ++c)
+  char* p = put_field(m.series.at(), r.t, m.fmt[0]);
+  const double* cols[] = {r.q, r.e, r.q_meas, r.q_hat, r.q_hat_dot, r.u_cmd, r.u_applied, r.w_norm};
+  const std::size_t kinds[] = {1, 3, 4, 5, 6, 7, 8, 9};  // their formats (series_column_formats order)
+  for (std::size_t c = 0; c < 8; ++c)
     for (std::size_t j = 0; j < n; ++j) {
       *p++ = ',';
-      p = put_field(p, cols[c][j], m.fmt[1 + c]);
+      p = put_field(p, cols[c][j], m.fmt[kinds[c]]);
     }
   *p++ = ',';
   p = put_field(p, r.alpha, m.fmt[10]);
   if (r.p != nullptr)
-    for (const double* v : {r.p, r.p_d})
-      for (std::size_t j = 0; j < 2; ++j) {
-        *p++ = ',';
-        p = put_field(p, v[j], m.fmt[11]);
-      }
+    for (std::size_t j = 0; j < 2; ++j) {
+      *p++ = ',';
+      p = put_field(p, r.p[j], m.fmt[11]);
+    }
   *p++ = '\n';
-  m.len = static_cast<std::size_t>(p - start);
-  if (m.len >= kPiece) {
-    m.buf.resize(m.len);
-    m.file->write(std::move(m.buf));
-    m.buf = std::string(kPiece + m.row_room, '\0');
-    m.len = 0;
+  m.series.done(p);
+  if (r.k != m.ref_next || !m.reference.file) return;
+  // The reference of a sample no earlier run reached.
+  m.ref_next = r.k + m.opt.every;
+  char* q = put_field(m.reference.at(), r.t, m.fmt[0]);
+  for (std::size_t j = 0; j < n; ++j) {
+    *q++ = ',';
+    q = put_field(q, r.q_d[j], m.fmt[2]);
   }
+  if (r.p_d != nullptr)
+    for (std::size_t j = 0; j < 2; ++j) {
+      *q++ = ',';
+      q = put_field(q, r.p_d[j], m.fmt[11]);
+    }
+  *q++ = '\n';
+  m.reference.done(q);
 }
 
 void SeriesOutput::end(sim::RunResult& result) {
   Impl& m = *impl_;
   result.series = m.keeper.finish();
   if (m.ended) m.ended(result);
-  if (!m.file) return;
-  m.buf.resize(m.len);
-  m.file->write(std::move(m.buf));
-  m.buf = std::string();
-  m.len = 0;
-  m.file->place();
-  m.file.reset();
-  files_.push_back(m.path);
+  if (!m.series.file) return;
+  m.series.place();
+  files_.push_back(m.series.path);
+  test_kill_point();
+}
+
+void SeriesOutput::finish() {
+  Impl& m = *impl_;
+  if (!m.reference.file) return;
+  m.reference.place();
+  files_.push_back(m.reference.path);
   test_kill_point();
 }
 

@@ -1,6 +1,7 @@
 // The series of `snarc run` / `snarc compare` streamed to disk as the run goes (one file per
-// controller, in the output's staging folder), with a bounded decimated copy kept in memory
-// for the figures and report.html. Options: --series, --series-format, --series-precision.
+// controller and one reference file, in the output's staging folder), with a bounded
+// decimated copy kept in memory for the figures and report.html. Options: --series,
+// --series-format, --series-precision.
 #pragma once
 
 #include <cstddef>
@@ -36,6 +37,10 @@ SeriesOptions parse_series_options(const std::string& series, const std::string&
 /// File name of a controller's series: series_<name>.csv or series_<name>.csv.gz.
 std::string series_file_name(const std::string& controller, const SeriesOptions& o);
 
+/// File name of the reference (t, q_d, x_d, y_d), written once per output: reference.csv or
+/// reference.csv.gz.
+std::string reference_file_name(const SeriesOptions& o);
+
 /// How one column is written: fixed with `decimals` decimals (trailing zeros dropped), or
 /// `significant` significant digits, or (both 0 / -1) the shortest round-trip text.
 struct ColumnFormat {
@@ -58,7 +63,9 @@ inline constexpr std::size_t kKeptRows = 16384;
 
 /// The sink given to sim::RunOptions::sink. With a folder function, each run's rows go to
 /// <folder()>/<series_file_name> (via a temporary, renamed when complete and checked; folder()
-/// is first called at the first run's begin(), i.e. once the scenario is known to build);
+/// is first called at the first run's begin(), i.e. once the scenario is known to build),
+/// and the reference of each sample, once, to <folder()>/<reference_file_name> (from the
+/// first run that reaches the sample; placed by finish());
 /// without one (no -o) or with --series none nothing is written. Either way end() puts into RunResult::series
 /// a decimated copy of at most kKeptRows rows, each a real sample: per bucket of samples the
 /// first one and those where e_j and u_cmd,j reach their minimum and maximum and where the
@@ -76,6 +83,9 @@ class SeriesOutput final : public sim::SeriesSink {
   void begin(const sim::SeriesLayout& layout) override;
   void row(const sim::SampleRow& r) override;
   void end(sim::RunResult& result) override;
+  /// After the last run: the reference file finished, checked and renamed (nothing to do
+  /// without a folder or with --series none). Throws std::runtime_error naming the file.
+  void finish();
 
   /// Files written and closed so far (full paths).
   const std::vector<std::string>& files() const { return files_; }

@@ -30,7 +30,7 @@ from ._snarc import (  # noqa: F401  (re-exported)
 __all__ = [
     "Controller", "Plant", "Reference", "Run", "Scenario", "ScenarioError", "SampleRejected", "Result", "MonteCarloResult",
     "SweepResult", "TuneResult", "load_scenario", "simulate", "montecarlo", "sweep", "tune", "joint_counts",
-    "capacities",
+    "capacities", "read_series",
 ]
 __version__ = "0.1.0"
 
@@ -106,11 +106,15 @@ class Result:
         return self._sim.indices_json()
 
     def save(self, folder: Union[str, os.PathLike]) -> list:
-        """Write indices.json and series_<name>.csv into an existing folder; returns the paths.
-        Files already there are not overwritten (FileExistsError)."""
+        """Write indices.json, series_<name>.csv and reference.csv (the reference, once, as
+        ``snarc run -o``) into an existing folder; returns the paths. Files already there are not
+        overwritten (FileExistsError). read_series() reads a series back with its reference."""
         folder = os.fspath(folder)
         files = [(os.path.join(folder, "indices.json"), self.indices_json())]
         files += [(os.path.join(folder, f"series_{r.name}.csv"), r.series_csv()) for r in self.runs]
+        if self.runs:  # the longest run's reference covers every other run's samples
+            longest = max(self.runs, key=lambda r: len(r.t))
+            files.append((os.path.join(folder, "reference.csv"), longest.reference_csv()))
         for path, _ in files:
             if os.path.exists(path):
                 raise FileExistsError(path)
@@ -121,6 +125,65 @@ class Result:
 
     def __repr__(self) -> str:
         return f"snarc.Result({self.scenario.name!r}, runs={[r.name for r in self.runs]})"
+
+
+def _read_csv(path: str):
+    """Header names (without units and joint names) and the rows as text fields."""
+    import gzip
+
+    opener = gzip.open if path.endswith(".gz") else open
+    with opener(path, "rt", encoding="utf-8") as f:
+        lines = f.read().splitlines()
+    if not lines:
+        raise ValueError(f"{path}: empty file (expected a header line)")
+    names = [h.split("[")[0].split("(")[0] for h in lines[0].split(",")]
+    return names, [line.split(",") for line in lines[1:]]
+
+
+def read_series(path: Union[str, os.PathLike], reference: bool = True) -> dict:
+    """Read a series file written by ``snarc run/compare -o`` or Result.save, as arrays named
+    like the attributes of a Run: ``t`` (K,), per-joint ``q``, ``e``, ... (K, N), ``alpha`` (K,),
+    ``p`` (K, 2) for planar arms; empty fields are NaN.
+
+    path: ``series_<controller>.csv`` or ``.csv.gz``. With reference=True the reference of the
+    same folder (``reference.csv.gz`` or ``reference.csv``, written once per output) is joined on
+    t (row by row, the times checked): ``q_d`` (K, N) and ``p_d`` (K, 2) for the series' own rows.
+    Raises FileNotFoundError when there is no reference file, ValueError when its times differ.
+    """
+    import numpy as np
+
+    path = os.fspath(path)
+
+    def arrays(names, rows, keep=None):
+        col = {}
+        for c, n in enumerate(names):
+            base, _, j = n.rpartition("_")
+            key = base if j.isdigit() else n
+            key = {"x": "p", "y": "p", "x_d": "p_d", "y_d": "p_d"}.get(key, key)
+            col.setdefault(key, []).append(c)
+        out = {}
+        for key, cs in col.items():
+            v = np.array([[float(r[c]) if c < len(r) and r[c] else np.nan for c in cs] for r in rows]).reshape(len(rows), len(cs))
+            out[key] = v[:, 0] if key in ("t", "alpha") else v
+        return out
+
+    names, rows = _read_csv(path)
+    out = arrays(names, rows)
+    if reference:
+        folder = os.path.dirname(path)
+        ref = next((os.path.join(folder, f) for f in ("reference.csv.gz", "reference.csv")
+                    if os.path.exists(os.path.join(folder, f))), None)
+        if ref is None:
+            raise FileNotFoundError(f"{os.path.join(folder, 'reference.csv.gz')}: no reference file beside {path}")
+        rnames, rrows = _read_csv(ref)
+        # Same samples in the same order (a run that stopped early has a prefix of them), t
+        # written alike: row k of one is row k of the other.
+        bad = next((k for k, r in enumerate(rows) if k >= len(rrows) or rrows[k][0] != r[0]), None)
+        if bad is not None:
+            raise ValueError(f"{ref}: no row for t = {rows[bad][0]} s (row {bad + 1}) of {path}")
+        joined = arrays(rnames, rrows[:len(rows)])
+        out.update({k: v for k, v in joined.items() if k != "t"})
+    return out
 
 
 def simulate(scenario: Union[Scenario, str, os.PathLike], controller: Union[None, str, int] = None, *,

@@ -265,7 +265,9 @@ alpha (K,) (NaN for baselines); p, p_d (K, 2) m (planar arms; else (0, 2)).)doc"
       .def_property_readonly("index", [](const Run& r) { return r.index; }, "position in the simulation's runs")
       .def("series_csv", [](const Run& r) {
         return report::series_csv(r.r(), r.owner->scenario.plant.motors_enabled ? "V" : "N m");
-      }, "The CSV text `snarc run -o` writes as series_<name>.csv.")
+      }, "The CSV text `snarc run -o` writes as series_<name>.csv (the reference is reference_csv()).")
+      .def("reference_csv", [](const Run& r) { return report::reference_csv(r.r()); },
+           "The CSV text of the reference this run followed (t, q_d, x_d, y_d): `snarc run -o`'s reference.csv.")
       .def_property_readonly_static("series_names", [](pyb::handle) {
         std::vector<std::string> v(std::begin(kSeriesNames), std::end(kSeriesNames));
         return v;

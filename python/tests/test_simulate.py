@@ -29,6 +29,13 @@ def test_simulate_indices_equal_snarc_run(cli, tmp_path):
     got = snarc.simulate(snarc.load_scenario("builtin:paper_scara", SETS))
     assert got.indices == want
     assert got.indices_json() == (out / "indices.json").read_text()
+    # The default files (csv.gz, each column at its resolution: 1e-9 rad and m) read back with
+    # the one reference joined, for every controller.
+    for run in got:
+        s = snarc.read_series(out / f"series_{run.name}.csv.gz")
+        assert np.abs(s["q_d"] - run.q_d).max() <= 5e-10 + 1e-15
+        assert np.abs(s["p_d"] - run.p_d).max() <= 5e-10 + 1e-15
+        assert np.abs(s["e"] - run.e).max() <= 5e-10 + 1e-15
 
 
 def test_one_controller_and_series_equal_csv(cli, tmp_path, source_dir):
@@ -43,17 +50,24 @@ def test_one_controller_and_series_equal_csv(cli, tmp_path, source_dir):
     assert r.indices == json.loads((out / "indices.json").read_text())
     csv = (out / "series_pd.csv").read_text()
     assert r["pd"].series_csv() == csv
-    # The arrays are the CSV's columns (same names, same units).
-    header = csv.splitlines()[0].split(",")
-    data = np.genfromtxt(csv.splitlines()[1:], delimiter=",")
+    assert r["pd"].reference_csv() == (out / "reference.csv").read_text()
+    assert "q_d_1[rad]" not in csv.splitlines()[0]  # the reference is written once, beside
+    # The arrays are the CSV's columns (same names, same units), the reference joined on t.
+    got = snarc.read_series(out / "series_pd.csv")
     run = r["pd"]
     assert run.q.shape == (3000, 2) and run.t.shape == (3000,) and run.p.shape == (3000, 2)
-    for name in ["q", "q_d", "e", "q_meas", "u_cmd", "u_applied"]:
-        for j in range(2):
-            col = header.index(next(h for h in header if h.startswith(f"{name}_{j + 1}[")))
-            assert np.allclose(data[:, col], run[name][:, j], rtol=1e-12, atol=0), name
-    assert np.isnan(run.alpha).all()  # a baseline has no adaptive estimates
+    for name in ["t", "q", "q_d", "e", "q_meas", "u_cmd", "u_applied", "p", "p_d"]:
+        assert got[name].shape == run[name].shape, name
+        assert np.allclose(got[name], run[name], rtol=1e-12, atol=0), name
+    assert np.isnan(got["alpha"]).all() and np.isnan(run.alpha).all()  # a baseline has no adaptive estimates
     assert not run.q.flags.writeable
+    # Without its reference file the join is refused, not silently left out.
+    alone = tmp_path / "alone"
+    alone.mkdir()
+    (alone / "series_pd.csv").write_text(csv)
+    with pytest.raises(FileNotFoundError, match="reference"):
+        snarc.read_series(alone / "series_pd.csv")
+    assert "q_d" not in snarc.read_series(alone / "series_pd.csv", reference=False)
 
 
 def test_record_series_false_keeps_indices():
@@ -161,7 +175,7 @@ def test_montecarlo_bad_arguments(kw, msg):
 def test_result_save_never_overwrites(tmp_path):
     r = snarc.simulate(snarc.load_scenario("builtin:paper_scara", SETS), "pd")
     files = r.save(tmp_path)
-    assert sorted(os.path.basename(f) for f in files) == ["indices.json", "series_pd.csv"]
+    assert sorted(os.path.basename(f) for f in files) == ["indices.json", "reference.csv", "series_pd.csv"]
     with pytest.raises(FileExistsError):
         r.save(tmp_path)
 

@@ -56,7 +56,7 @@ TEST(Cli, RunWritesOutputs) {
   const auto r = run_cli("run " + kPaper + kShort + " --controller eq29 -o out", dir);
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.out.find("eq29"), std::string::npos);
-  for (const char* f : {"indices.json", "table.md", "scenario.yaml", "series_eq29.csv.gz"})
+  for (const char* f : {"indices.json", "table.md", "scenario.yaml", "series_eq29.csv.gz", "reference.csv.gz"})
     EXPECT_TRUE(fs::exists(dir / "out" / f)) << f;
   EXPECT_FALSE(fs::exists(dir / "out" / "series_pd.csv.gz"));
   // Again, with all controllers: the earlier output is replaced.

@@ -213,5 +213,8 @@ TEST(ModelCli, MessagesAndSeriesHeadersNameTheModelJoints) {
   std::getline(csv, header);
   EXPECT_EQ(header.rfind("t[s],q_1(joint1)[rad],q_2(joint2)[rad],", 0), 0u) << header;
   EXPECT_NE(header.find(",u_cmd_7(joint7)[N m],"), std::string::npos) << header;
+  std::ifstream ref(out / "reference.csv");
+  std::getline(ref, header);
+  EXPECT_EQ(header.rfind("t[s],q_d_1(joint1)[rad],q_d_2(joint2)[rad],", 0), 0u) << header;
   fs::remove_all(out);
 }

@@ -123,6 +123,30 @@ TEST(Reliability, ProjectFolderWithOutputNamesIsRefused) {
   }
 }
 
+// The reference file follows the series' rules: snarc's own goes with an output that has no
+// series; a foreign file of that name (not in the manifest) makes a run that needs the name
+// stop untouched, and is left alone by one that does not (--series none).
+TEST(Reliability, ForeignReferenceFileIsNeverReplaced) {
+  const auto dir = scratch("rel_reference");
+  const std::string run = "run " + kPaper + kShort + " --controller pd";
+  ASSERT_EQ(run_env("PATH=/nonexistent", run + " -o out", dir).code, 0);
+  ASSERT_TRUE(fs::exists(dir / "out" / "reference.csv.gz"));
+  const auto none = run_env("PATH=/nonexistent", run + " --series none -o out", dir);
+  ASSERT_EQ(none.code, 0) << none.err;
+  EXPECT_FALSE(fs::exists(dir / "out" / "reference.csv.gz")) << "snarc's own earlier reference goes";
+  put(dir / "out" / "reference.csv.gz", "my reference\n");
+  const auto before = tree(dir / "out");
+  const auto r = run_env("PATH=/nonexistent", run + " -o out", dir);
+  EXPECT_EQ(r.code, 1) << r.err;
+  EXPECT_NE(r.err.find("reference.csv.gz"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("cannot prove it wrote"), std::string::npos) << r.err;
+  EXPECT_EQ(tree(dir / "out"), before);
+  const auto n = run_env("PATH=/nonexistent", run + " --series none -o out", dir);
+  ASSERT_EQ(n.code, 0) << n.err;
+  EXPECT_EQ(slurp(dir / "out" / "reference.csv.gz"), "my reference\n");
+  EXPECT_EQ(slurp(dir / "out" / ".snarc-manifest").find("reference"), std::string::npos);
+}
+
 // A file of an earlier output that the user edited is never replaced.
 TEST(Reliability, EditedOutputFileIsKept) {
   const auto dir = scratch("rel_edit");

@@ -1,7 +1,8 @@
 // The series of `snarc run` / `snarc compare` (apps/snarc/series_output.cpp): streamed to disk
 // so that peak memory stays flat in the run's duration; csv.gz holds the same rows as csv;
 // the default precision keeps each column within its stated resolution; --series none and
-// every=K change the series only (indices.json identical); bad option values exit 2.
+// every=K change the series only (indices.json identical); the reference is one file per
+// output, the one every controller followed; bad option values exit 2.
 #include <gtest/gtest.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
@@ -142,13 +143,21 @@ TEST_F(Series, FormatsHoldTheSameRowsAndIndices) {
     EXPECT_EQ(gunzip(dir / "gz" / gz[i]), plain) << gz[i];
     EXPECT_EQ(split(plain, '\n').size(), 401u) << "header + 400 samples";
   }
-  // none: no series file, not even in the manifest.
+  const std::string ref = slurp(dir / "csv" / "reference.csv");
+  EXPECT_EQ(gunzip(dir / "gz" / "reference.csv.gz"), ref);
+  EXPECT_EQ(split(ref, '\n').size(), 401u) << "header + 400 samples";
+  // none: no series file and no reference, not even in the manifest.
   EXPECT_TRUE(series_files(dir / "none").empty());
+  EXPECT_FALSE(fs::exists(dir / "none" / "reference.csv.gz"));
   EXPECT_EQ(slurp(dir / "none" / ".snarc-manifest").find("series_"), std::string::npos);
-  // every=7: samples 0, 7, 14, ... (58 of 400), each the exact value.
+  EXPECT_EQ(slurp(dir / "none" / ".snarc-manifest").find("reference"), std::string::npos);
+  // every=7: samples 0, 7, 14, ... (58 of 400), each the exact value; the reference alike.
   const auto e = rows(dir / "every" / "series_eq29.csv");
   ASSERT_EQ(e.size(), 1u + 58u);
   for (std::size_t r = 1; r < e.size(); ++r) EXPECT_NEAR(std::stod(e[r][0]), 0.007 * static_cast<double>(r - 1), 1e-12);
+  const auto er = rows(dir / "every" / "reference.csv");
+  ASSERT_EQ(er.size(), e.size());
+  for (std::size_t r = 1; r < e.size(); ++r) EXPECT_EQ(er[r][0], e[r][0]);
   // 5 significant digits.
   const auto g = rows(dir / "digits" / "series_eq29.csv.gz");
   ASSERT_EQ(g.size(), 401u);
@@ -165,7 +174,9 @@ TEST_F(Series, DefaultPrecisionKeepsTheResolution) {
   constexpr double kTwoPi = 6.283185307179586;
   const double count = kTwoPi / 200000, pwm = 24.0 / 4095;
   std::size_t checked = 0;
-  for (const std::string& name : series_files(dir / "exact")) {
+  std::vector<std::string> files = series_files(dir / "exact");
+  files.push_back("reference.csv");
+  for (const std::string& name : files) {
     const auto x = rows(dir / "exact" / name), r = rows(dir / "res" / name);
     ASSERT_EQ(x.size(), r.size()) << name;
     ASSERT_EQ(x[0], r[0]) << "same header";
@@ -196,9 +207,88 @@ TEST_F(Series, DefaultPrecisionKeepsTheResolution) {
       }
     }
   }
-  EXPECT_GT(checked, 7u * 400u * 20u);
+  EXPECT_GT(checked, 7u * 400u * 18u + 400u * 4u);
   // And the default files are smaller.
   EXPECT_LT(fs::file_size(dir / "res" / "series_eq29.csv"), fs::file_size(dir / "exact" / "series_eq29.csv"));
+}
+
+// Column c of rows (header skipped) as numbers; NaN for an empty field.
+std::vector<double> column(const std::vector<std::vector<std::string>>& r, std::size_t c) {
+  std::vector<double> v;
+  for (std::size_t k = 1; k < r.size(); ++k) v.push_back(c < r[k].size() && !r[k][c].empty() ? std::stod(r[k][c]) : std::nan(""));
+  return v;
+}
+
+std::size_t index_of(const std::vector<std::string>& head, const std::string& name) {
+  return static_cast<std::size_t>(std::find(head.begin(), head.end(), name) - head.begin());
+}
+
+// One reference file per output: the q_d (and x_d, y_d) every controller followed, at its
+// resolution: q_d_j = q_j - e_j of each controller's exact series within 5e-10 rad. The
+// controllers' files carry no reference column; the manifest lists the file with its size.
+TEST_F(Series, ReferenceIsWrittenOnceAndIsEveryControllersReference) {
+  const auto dir = scratch("series_reference");
+  compare(dir, "--series-format csv --series-precision exact", "exact");
+  compare(dir, "", "res");
+  std::size_t refs = 0;
+  for (const auto& f : fs::directory_iterator(dir / "res")) refs += f.path().filename().string().rfind("reference", 0) == 0;
+  EXPECT_EQ(refs, 1u);
+  const auto ref = rows(dir / "res" / "reference.csv.gz");
+  ASSERT_EQ(ref.size(), 401u);
+  EXPECT_EQ(ref[0], (std::vector<std::string>{"t[s]", "q_d_1[rad]", "q_d_2[rad]", "x_d[m]", "y_d[m]"}));
+  const std::vector<std::string> names = series_files(dir / "exact");
+  ASSERT_EQ(names.size(), 7u);
+  for (const std::string& name : names) {
+    const auto x = rows(dir / "exact" / name);
+    ASSERT_EQ(x.size(), ref.size()) << name;
+    for (const std::string& h : x[0]) {
+      EXPECT_EQ(h.find("q_d"), std::string::npos) << name << ": " << h;
+      EXPECT_EQ(h.find("_d["), std::string::npos) << name << ": " << h;
+    }
+    for (std::size_t j = 0; j < 2; ++j) {
+      const std::string n = std::to_string(j + 1);
+      const std::vector<double> q = column(x, index_of(x[0], "q_" + n + "[rad]")), e = column(x, index_of(x[0], "e_" + n + "[rad]"));
+      const std::vector<double> qd = column(ref, 1 + j);
+      ASSERT_EQ(q.size(), qd.size());
+      for (std::size_t k = 0; k < q.size(); ++k)
+        ASSERT_LE(std::fabs((q[k] - e[k]) - qd[k]), 5e-10 + 1e-15) << name << " joint " << n << " row " << k + 1;
+    }
+    for (std::size_t k = 1; k < x.size(); ++k) ASSERT_NEAR(std::stod(x[k][0]), std::stod(ref[k][0]), 1e-12) << name << " t row " << k;
+  }
+  // The task reference is the one of the exact output, within 1e-9 m / 2.
+  const auto ref_exact = rows(dir / "exact" / "reference.csv");
+  for (std::size_t c : {3u, 4u}) {
+    const std::vector<double> a = column(ref_exact, c), b = column(ref, c);
+    for (std::size_t k = 0; k < a.size(); ++k) ASSERT_LE(std::fabs(a[k] - b[k]), 5e-10 + 1e-15) << ref[0][c] << " row " << k;
+  }
+  // Listed in the manifest: "<hash> <size> reference.csv.gz".
+  const std::string manifest = slurp(dir / "res" / ".snarc-manifest");
+  const std::string line = " " + std::to_string(fs::file_size(dir / "res" / "reference.csv.gz")) + " reference.csv.gz\n";
+  EXPECT_NE(manifest.find(line), std::string::npos) << manifest;
+}
+
+// Runs that stop early (a divergence limit reached at different times) leave the rest of the
+// reference to the runs that go on: it has as many rows as the longest run, and each
+// controller's times are its first rows.
+TEST_F(Series, ReferenceCoversTheLongestRun) {
+  const auto dir = scratch("series_reference_stop");
+  long kib = 0;
+  const int code = run_measured(kNoPlot, "compare " + kPaper + kShort + " --set timing.divergence_velocity=0.6 -o out", dir, kib);
+  ASSERT_EQ(code, 3) << slurp(dir / "stderr.txt");
+  const auto ref = rows(dir / "out" / "reference.csv.gz");
+  std::size_t longest = 0, shortest = ref.size();
+  for (const std::string& name : series_files(dir / "out")) {
+    const auto x = rows(dir / "out" / name);
+    ASSERT_LE(x.size(), ref.size()) << name;
+    for (std::size_t k = 1; k < x.size(); ++k) ASSERT_EQ(x[k][0], ref[k][0]) << name << " row " << k;
+    longest = std::max(longest, x.size());
+    shortest = std::min(shortest, x.size());
+  }
+  std::cout << "[ figures  ] rows (with header): shortest run " << shortest << ", longest " << longest
+            << ", reference " << ref.size() << "\n";
+  EXPECT_EQ(ref.size(), longest);
+  // eq29 runs first: when it stops before the longest run, the reference's end came from a later one.
+  EXPECT_LT(rows(dir / "out" / "series_eq29.csv.gz").size(), longest) << "the runs must stop at different times";
 }
 
 // Bad option values: exit 2, the option and the allowed values named, no folder made.

@@ -22,16 +22,25 @@ std::string indices_json(const sim::Scenario& s, const std::vector<sim::RunResul
 /// Markdown table: one row per index, two columns (joints) per controller, as Table I.
 std::string markdown_table(const sim::Scenario& s, const std::vector<sim::RunResult>& runs);
 
-/// CSV of one run's series: t, then per joint q, q_d, e, q_meas, q_hat, q_hat_dot, u_cmd,
-/// u_applied, w_norm, then alpha (and x, y, x_d, y_d for planar arms). u_unit labels the
-/// command columns ("V", or "N m" when the motors are disabled). NaN is an empty field.
+/// CSV of one run's series: t, then per joint q, e, q_meas, q_hat, q_hat_dot, u_cmd,
+/// u_applied, w_norm, then alpha (and x, y for planar arms). The reference (q_d, x_d, y_d),
+/// the same for every controller, is reference_csv. u_unit labels the command columns ("V",
+/// or "N m" when the motors are disabled). NaN is an empty field.
 std::string series_csv(const sim::RunResult& run, std::string_view u_unit = "V");
 
+/// CSV of the reference the run followed: t, q_d per joint (and x_d, y_d for planar arms).
+std::string reference_csv(const sim::RunResult& run);
+
 /// The header fields of series_csv for `joints` joints, in column order ("t[s]", "q_1[rad]",
-/// ..., "alpha[1]", then "x[m]", "y[m]", "x_d[m]", "y_d[m]" when has_task). With `joint_names`
+/// ..., "alpha[1]", then "x[m]", "y[m]" when has_task). With `joint_names`
 /// (joint_names(scenario)) the per-joint fields carry them: "q_1(shoulder_pan)[rad]".
 std::vector<std::string> series_csv_header(std::size_t joints, bool has_task, std::string_view u_unit = "V",
                                            const std::vector<std::string>& joint_names = {});
+
+/// The header fields of reference_csv: "t[s]", "q_d_1[rad]", ..., then "x_d[m]", "y_d[m]"
+/// when has_task (joint names as in series_csv_header).
+std::vector<std::string> reference_csv_header(std::size_t joints, bool has_task,
+                                              const std::vector<std::string>& joint_names = {});
 
 struct FigureResult {
   bool made = false;      ///< false: skipped (message says why, e.g. gnuplot not installed)
