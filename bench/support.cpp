@@ -61,7 +61,7 @@ core::ControllerParams<S, N, L> make_params() {
   p.control_sat = P::filled_sat(S(6), S(4.8));
   p.K1 = core::diag(core::filled<S, N>(S(5)));
   p.Lambda = core::filled<S, N>(S(20));
-  p.kd = S(30);
+  p.kd = core::filled<S, N>(S(30));
   p.Gamma_W = core::filled<S, N>(S(200));
   p.gamma_alpha = S(0.1);
   p.weight_set.kind = core::WeightSetKind::Box;
@@ -144,7 +144,7 @@ sim::Scenario paper_scenario(bool mujoco, std::string* source) {
     n.control_sat.assign(2, {core::SaturationKind::LinearTanh, 6.0, 4.8});
     n.K1 = {5.0, 0.0, 0.0, 5.0};
     n.Lambda = {20.0, 20.0};
-    n.kd = 30.0;
+    n.kd = {30.0, 30.0};
     n.Gamma_W = {200.0, 200.0};
     n.gamma_alpha = 0.1;
     n.network.count = 32;

@@ -12,7 +12,7 @@ int main() {
   p.control_sat = Params::filled_sat(10, 6);
   p.K1 = snarc::core::diag(snarc::core::Vec<double, 2>{1, 1});
   p.Lambda = {5, 5};
-  p.kd = 30;
+  p.kd = {30, 30};
   p.Gamma_W = {200, 200};
   p.gamma_alpha = 0.5;
   p.alpha_bar = 2;

@@ -20,7 +20,7 @@ Params make_params(std::uint8_t variant) {
   p.control_sat = Params::filled_sat(10.0f, 6.0f, kind);
   p.K1 = snarc::core::diag(snarc::core::Vec<float, 2>{20.0f, 10.0f});
   p.Lambda = {20.0f, 20.0f};
-  p.kd = 30.0f;
+  p.kd = {30.0f, 30.0f};
   p.Gamma_W = {50.0f, 50.0f};
   p.gamma_alpha = 0.5f;
   p.alpha_bar = 2.0f;

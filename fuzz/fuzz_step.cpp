@@ -18,7 +18,7 @@ Params make_params(std::uint8_t variant) {
   p.control_sat = Params::filled_sat(10, 6, kind);
   p.K1 = snarc::core::diag(snarc::core::Vec<double, 2>{20, 10});
   p.Lambda = {20, 20};
-  p.kd = 30;
+  p.kd = {30, 30};
   p.Gamma_W = {50, 50};
   p.gamma_alpha = 0.5;
   p.alpha_bar = 2;

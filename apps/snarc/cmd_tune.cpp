@@ -189,7 +189,7 @@ TuneCommand add_tune(CLI::App& app) {
   s->add_option("--global", c.global, "Global stage")->capture_default_str()->check(CLI::IsMember({"crs2", "esch", "mlsl", "none"}));
   s->add_option("--local", c.local, "Local stage")->capture_default_str()->check(CLI::IsMember({"bobyqa", "sbplx", "none"}));
   s->add_option("--global-fraction", c.global_fraction, "Share of --evals for the global stage")->capture_default_str();
-  s->add_option("--margin", c.margin, "Sampled-time rule: Ts * max(kd, Lambda_i) <= margin")->capture_default_str();
+  s->add_option("--margin", c.margin, "Sampled-time rule: Ts * max(kd_i, Lambda_i) <= margin")->capture_default_str();
   s->add_option("--fix", c.fixes, "Fix a parameter: NAME=VALUE or NAME[joint]=VALUE (repeatable)")
       ->expected(1)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
@@ -199,7 +199,8 @@ TuneCommand add_tune(CLI::App& app) {
   s->add_option("--choices", c.choices, "Network widths to choose from: count=16,32,64")
       ->expected(1)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
-  s->add_option("--tie", c.tie, "Search these per-joint families as one common factor each: K1,Lambda,... or none")
+  s->add_option("--tie", c.tie, "Search these per-joint families as one common factor each: K1,Lambda,kd,... or none "
+                "(default: kd; on 3+ joints also K1,Lambda,Gamma_W,share_fb)")
       ->expected(1)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   s->add_option("--resume", c.resume, "Continue the run in DIR from its history.csv (same options)");

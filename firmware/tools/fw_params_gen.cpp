@@ -228,7 +228,9 @@ std::string scenario_header(const sim::Scenario& s, const std::string& controlle
     o << "  p.Lambda[" << i << "] = " << sc(spec.Lambda[i]) << "; p.Gamma_W[" << i << "] = " << sc(spec.Gamma_W[i])
       << "; p.output_limit[" << i << "] = " << sc(lim[i]) << ";\n";
   }
-  o << "  p.kd = " << sc(spec.kd) << ";\n  p.gamma_alpha = " << sc(spec.gamma_alpha) << ";\n";
+  o << " ";
+  for (std::size_t i = 0; i < kN; ++i) o << " p.kd[" << i << "] = " << sc(spec.kd[i]) << ";";
+  o << "\n  p.gamma_alpha = " << sc(spec.gamma_alpha) << ";\n";
   o << "  p.gamma_d.gamma0 = " << sc(spec.gamma_d.gamma0) << "; p.gamma_d.gamma_inf = " << sc(spec.gamma_d.gamma_inf)
     << "; p.gamma_d.tau = " << sc(spec.gamma_d.tau) << ";\n";
   o << "  p.nu = " << sc(spec.nu) << ";\n";

@@ -349,10 +349,11 @@ def tune(scenario: Union[Scenario, str, os.PathLike, None] = None, *, controller
     (s, 0 = none); robust: mean | worst; objective: e_f | task_rms | e_M_after | rms_u | worst_e_f; settle (s)
     for e_M_after; weight_rms, weight_tv: weights of rms(e) and TV(u) relative to the start;
     global_algo: crs2 | esch | mlsl | none; local_algo: bobyqa | sbplx | none; margin: the
-    sampled-time rule Ts * max(kd, Lambda_i) <= margin. fix: {"kd": 30} or ["kd=30"]; bound:
-    {"Lambda": (5, 100)} or ["Lambda=5:100"] (per joint: "Lambda[1]"); choices: network widths
-    [16, 32, 64]; tie: per-joint families searched as one common factor each, e.g.
-    ["K1", "Lambda"] ([] unties all; None keeps the scenario's tune.tie). progress(evals, max_evals, best objective) after each evaluation (GIL held;
+    sampled-time rule Ts * max(kd_i, Lambda_i) <= margin. fix: {"kd": 30} or ["kd=30"]; bound:
+    {"Lambda": (5, 100)} or ["Lambda=5:100"] (per joint: "Lambda[1]", "kd[1]"); choices: network
+    widths [16, 32, 64]; tie: per-joint families searched as one common factor each, e.g.
+    ["K1", "Lambda"] ([] unties all, kd included; None keeps the scenario's tune.tie, by default
+    kd tied on every arm). progress(evals, max_evals, best objective) after each evaluation (GIL held;
     an exception in it stops the search after the evaluation in progress and is re-raised).
     Bad options raise ValueError with the CLI's message. The GIL is released during the search.
     """

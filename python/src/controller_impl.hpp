@@ -185,7 +185,7 @@ class ControllerImpl final : public AnyController {
       } else if (k == "Lambda") d::per_joint<S>(v, k, N, staged_.Lambda.data());
       else if (k == "Gamma_W") d::per_joint<S>(v, k, N, staged_.Gamma_W.data());
       else if (k == "output_limit") d::per_joint<S>(v, k, N, staged_.output_limit.data());
-      else if (k == "kd") staged_.kd = static_cast<S>(d::number(v, k));
+      else if (k == "kd") d::per_joint<S>(v, k, N, staged_.kd.data());
       else if (k == "gamma_alpha") staged_.gamma_alpha = static_cast<S>(d::number(v, k));
       else if (k == "nu") staged_.nu = static_cast<S>(d::number(v, k));
       else if (k == "alpha_bar") staged_.alpha_bar = static_cast<S>(d::number(v, k));
@@ -250,7 +250,7 @@ class ControllerImpl final : public AnyController {
       for (std::size_t j = 0; j < N; ++j) k1.mutable_data()[i * N + j] = p.K1[i][j];
     out["K1"] = k1;
     out["Lambda"] = detail::to_array<S, N>(p.Lambda);
-    out["kd"] = p.kd;
+    out["kd"] = detail::to_array<S, N>(p.kd);
     out["Gamma_W"] = detail::to_array<S, N>(p.Gamma_W);
     out["gamma_alpha"] = p.gamma_alpha;
     out["gamma_d"] = pyb::dict(pyb::arg("gamma0") = p.gamma_d.gamma0, pyb::arg("gamma_inf") = p.gamma_d.gamma_inf,

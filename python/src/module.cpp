@@ -139,8 +139,8 @@ configured. Capacity: the smallest compiled one holding network.count.)doc")
           R"doc(Stage parameters (names and units as the scenario file's snarc entry):
 error_sat, control_sat: {kind, M, L} (M, L a number or one per joint) or a list of N such dicts;
   kind identity | tanh | linear_tanh; error_sat in rad, control_sat in output units (V).
-K1: number, (N,) diagonal or (N, N) SPD; Lambda (1/s), Gamma_W, output_limit (V): number or (N,);
-kd (1/s), gamma_alpha, nu, alpha_bar, alpha0, sigma_sup, sigma_sup1: numbers;
+K1: number, (N,) diagonal or (N, N) SPD; Lambda, kd (1/s), Gamma_W, output_limit (V): number or (N,);
+gamma_alpha, nu, alpha_bar, alpha0, sigma_sup, sigma_sup1: numbers;
 gamma_d: number or {gamma0, gamma_inf, tau (s)}; weight_set: {kind row_ball|box|frobenius, bound};
 network: {count, centres (count, 3N) scaled coordinates, width (count,) or number, gain (3N,),
   offset (3N,)}; safety: {input_limit, jump_limit (rad), max_sample_period (s), hold_limit};

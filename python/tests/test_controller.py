@@ -90,6 +90,29 @@ def test_from_scenario_matches_simulator_command():
     assert c32.scalar == "float32" and c32.configured
 
 
+def test_kd_per_joint():
+    # kd: a number for every joint or one per joint, returned per joint; a scenario's list
+    # reaches the controller, and the two joints' gains act separately.
+    assert np.array_equal(snarc.Controller(2, 32, kd=25).params["kd"], [25, 25])
+    assert np.array_equal(snarc.Controller(2, 32, kd=[20, 35]).params["kd"], [20, 35])
+    with pytest.raises(ValueError, match=r"kd: shape \(3,\), expected a number or \(2,\)"):
+        snarc.Controller(2, 32, kd=[1, 2, 3])
+    c = snarc.Controller(2, 32, kd=[20, -1])
+    with pytest.raises(ValueError, match="gain must be finite and positive"):
+        c.configure()
+    s = snarc.load_scenario("builtin:paper_scara", ["timing.duration=1", "controllers[eq29].kd=[20, 35]"])
+    assert s.to_dict()["controllers"][0]["kd"] == [20, 35]
+    c = snarc.Controller.from_scenario(s, "eq29")
+    assert np.array_equal(c.params["kd"], [20, 35])
+    run = snarc.simulate(s, "eq29")[0]
+    c.reset(np.ascontiguousarray(run.q_meas[0]))
+    ref = snarc.Reference(s)
+    for k in range(200):
+        q_d, qd_d, qdd_d = ref(run.t[k])
+        u = c.step(run.t[k], s.sample_period, np.ascontiguousarray(run.q_meas[k]), q_d, qd_d, qdd_d)
+        assert np.array_equal(u, run.u_cmd[k]), k
+
+
 def test_from_scenario_rejects_baselines():
     s = snarc.load_scenario("builtin:paper_scara")
     with pytest.raises(ValueError, match=r"controllers\[3\] \(pd\): not the paper's controller"):

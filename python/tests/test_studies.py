@@ -88,7 +88,7 @@ def test_tune_equals_cli(cli, tmp_path):
 @pytest.mark.parametrize("kw,flag", [({"fix": ["kd"]}, ["--fix", "kd"]), ({"fix": {"nosuch": 3}}, ["--fix", "nosuch=3"]),
                                      ({"bound": {"kd": (50, 1)}}, ["--bound", "kd=50:1"]),
                                      ({"margin": 3.0}, ["--margin", "3"]),
-                                     ({"tie": ["K1", "kd"]}, ["--tie", "K1,kd"])])
+                                     ({"tie": ["K1", "gamma_alpha"]}, ["--tie", "K1,gamma_alpha"])])
 def test_tune_bad_options_same_message_as_cli(cli, tmp_path, kw, flag):
     p = run(cli, ["tune", "builtin:paper_scara", *sets_args(TUNE_SETS), *flag, "-o", str(tmp_path / "x")])
     assert p.returncode == 2

@@ -59,6 +59,12 @@ std::string list(const std::vector<double>& v) {
   for (std::size_t i = 0; i < v.size(); ++i) o += (i ? ", " : "") + num(v[i]);
   return o + "]";
 }
+// One number when every entry is equal (the scalar form a scenario accepts), else a list.
+std::string scalar_or_list(const std::vector<double>& v) {
+  for (double x : v)
+    if (number_text(x) != number_text(v.front())) return list(v);
+  return v.empty() ? list(v) : num(v.front());
+}
 std::string list(const std::vector<std::size_t>& v) {
   std::string o = "[";
   for (std::size_t i = 0; i < v.size(); ++i) o += (i ? ", " : "") + std::to_string(v[i]);
@@ -145,7 +151,7 @@ void snarc_fields(std::ostringstream& o, const sim::SnarcSpec& c, std::size_t n)
   o << "    control_sat: " << sats(c.control_sat) << "\n";
   o << "    K1: " << k1(c.K1, n) << "\n";
   o << "    Lambda: " << list(c.Lambda) << "\n";
-  o << "    kd: " << num(c.kd) << "\n";
+  o << "    kd: " << scalar_or_list(c.kd) << "\n";
   o << "    Gamma_W: " << list(c.Gamma_W) << "\n";
   o << "    gamma_alpha: " << num(c.gamma_alpha) << "\n";
   o << "    gamma_d: {gamma0: " << num(c.gamma_d.gamma0) << ", gamma_inf: " << num(c.gamma_d.gamma_inf)

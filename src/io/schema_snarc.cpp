@@ -269,6 +269,7 @@ sim::SnarcSpec default_snarc(std::size_t n) {
   c.K1.assign(n * n, 0.0);
   for (std::size_t i = 0; i < n; ++i) c.K1[i * n + i] = 1.0;
   c.Lambda.assign(n, 40.0);
+  c.kd.assign(n, 18.0);
   c.Gamma_W.assign(n, 2.0);
   c.w_bar.assign(n, 1.0);
   return c;
@@ -281,7 +282,7 @@ void read_snarc(const Map& m, const Value& v, const sim::Scenario& s, sim::Snarc
   if (m.has("K1")) read_k1(m.get("K1"), n, c.K1);
   // Lambda: condition (26) asks lambda_min(Lambda) > 0.5.
   if (m.has("Lambda")) per_joint(m.get("Lambda"), n, c.Lambda, greater_than(0.5), "gains in 1/s (condition (26))");
-  m.number("kd", c.kd, positive());
+  if (m.has("kd")) per_joint(m.get("kd"), n, c.kd, positive(), "gains in 1/s (one per joint)");
   if (m.has("Gamma_W")) per_joint(m.get("Gamma_W"), n, c.Gamma_W, non_negative());
   m.number("gamma_alpha", c.gamma_alpha, non_negative());
   if (m.has("gamma_d")) read_gamma_d(m.get("gamma_d"), c.gamma_d);

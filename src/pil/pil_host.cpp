@@ -39,9 +39,9 @@ void to_float(const core::ControllerParams<double, kN, kL>& d, core::ControllerP
     for (std::size_t j = 0; j < kN; ++j) f.K1[i][j] = static_cast<float>(d.K1[i][j]);
   }
   round_vec(d.Lambda, f.Lambda);
+  round_vec(d.kd, f.kd);
   round_vec(d.Gamma_W, f.Gamma_W);
   round_vec(d.output_limit, f.output_limit);
-  f.kd = static_cast<float>(d.kd);
   f.gamma_alpha = static_cast<float>(d.gamma_alpha);
   f.gamma_d = {static_cast<float>(d.gamma_d.gamma0), static_cast<float>(d.gamma_d.gamma_inf), static_cast<float>(d.gamma_d.tau)};
   f.nu = static_cast<float>(d.nu);

@@ -106,7 +106,7 @@ std::vector<Variable> make_space(const sim::Scenario& s, std::size_t index, cons
     const std::string nm = f.name;
     if (nm == "K1") return sp.K1[i * n + i];
     if (nm == "Lambda") return sp.Lambda[i];
-    if (nm == "kd") return sp.kd;
+    if (nm == "kd") return sp.kd[i];
     if (nm == "Gamma_W") return sp.Gamma_W[i];
     if (nm == "gamma_alpha") return sp.gamma_alpha;
     if (nm == "gamma_d") return sp.gamma_d.gamma0;
@@ -219,7 +219,7 @@ void detail::tie_families(std::vector<Variable>& space, const TuneOptions& opt, 
     if (b.name.find('[') != std::string::npos) alone.push_back(b.name);
   for (const Fix& f : opt.fixes)
     if (f.name.find('[') != std::string::npos) alone.push_back(f.name);
-  for (const std::string& fam : opt.tie.value_or(joints >= 3 ? kAutoTie : std::vector<std::string>{})) {
+  for (const std::string& fam : opt.tie.value_or(default_tie(joints))) {
     // The common factor's range: every tied joint stays inside its own bounds.
     std::vector<Variable*> group;
     double flo = 0, fhi = kInf;
@@ -231,10 +231,11 @@ void detail::tie_families(std::vector<Variable>& space, const TuneOptions& opt, 
         throw std::invalid_argument("--tie " + fam + ": " + v.name + " starts at " + fmt(v.value) +
                                     "; a common factor needs positive start values");
       group.push_back(&v);
-      // A default log range covers at least a decade either side of each start (not Lambda's:
-      // (26) and the sampled-time rule bound it), so the common factor moves a decade both ways.
+      // A default log range covers at least a decade either side of each start (not Lambda's
+      // or kd's: (26) and the sampled-time rule bound them), so the common factor moves a decade
+      // both ways.
       const bool user_range = std::any_of(opt.bounds.begin(), opt.bounds.end(), [&](const Bound& b) { return b.name == fam; });
-      if (v.scale == Scale::Log && positive && !user_range && fam != "Lambda") {
+      if (v.scale == Scale::Log && positive && !user_range && fam != "Lambda" && fam != "kd") {
         v.lo = std::min(v.lo, v.value / 10);
         v.hi = std::max(v.hi, v.value * 10);
       }
@@ -244,9 +245,16 @@ void detail::tie_families(std::vector<Variable>& space, const TuneOptions& opt, 
     if (group.size() < 2 || !positive) continue;  // the default tie skips a family it cannot tie
     flo = std::min(flo, 1.0);
     fhi = std::max(fhi, 1.0);
+    // kd with one start and range on every joint (a scalar k_d) keeps that range: the common
+    // factor is then the paper's scalar, searched exactly as before kd was per joint.
+    const bool scalar = fam == "kd" && std::all_of(group.begin(), group.end(), [&](const Variable* v) {
+      return v->value == group[0]->value && v->lo == group[0]->lo && v->hi == group[0]->hi;
+    });
     for (Variable* v : group) {
-      v->lo = v->value * flo;
-      v->hi = v->value * fhi;
+      if (!scalar) {
+        v->lo = v->value * flo;
+        v->hi = v->value * fhi;
+      }
       v->tied = true;
     }
   }
@@ -302,13 +310,14 @@ std::string sup_of(const sim::Scenario& single, const sim::SnarcSpec& spec, cons
   return "";
 }
 
-// The sampled-time rule (forward Euler of (15)-(16): poles 1 - Ts k_d and 1 - Ts Lambda_i).
+// The sampled-time rule (forward Euler of (15)-(16): poles 1 - Ts k_d,i and 1 - Ts Lambda_i).
 std::string sampled_time_rule(const sim::SnarcSpec& sp, double ts, double margin) {
   std::ostringstream why;
-  if (sp.kd * ts > margin) {
-    why << "sampled-time rule: Ts * kd = " << sp.kd * ts << " > " << margin;
-    return why.str();
-  }
+  for (std::size_t i = 0; i < sp.kd.size(); ++i)
+    if (sp.kd[i] * ts > margin) {
+      why << "sampled-time rule: Ts * kd[" << i << "] = " << sp.kd[i] * ts << " > " << margin;
+      return why.str();
+    }
   for (std::size_t i = 0; i < sp.Lambda.size(); ++i)
     if (sp.Lambda[i] * ts > margin) {
       why << "sampled-time rule: Ts * Lambda[" << i << "] = " << sp.Lambda[i] * ts << " > " << margin;
@@ -357,7 +366,7 @@ std::string apply(const sim::Scenario& single, const std::vector<Variable>& spac
     } else if (f == "Lambda") {
       out.Lambda[i] = x;
     } else if (f == "kd") {
-      out.kd = x;
+      out.kd[i] = x;
     } else if (f == "Gamma_W") {
       out.Gamma_W[i] = x;
     } else if (f == "gamma_alpha") {

@@ -16,11 +16,11 @@ namespace snarc::tune::detail {
 /// Output limit per joint (motor voltage limit, or torque limit without motors).
 std::vector<double> output_limits(const sim::Scenario& s);
 
-/// Ties the families of opt.tie (unset: kAutoTie for 3 or more joints), after bounds and fixes: each tied variable's bounds become
+/// Ties the families of opt.tie (unset: default_tie(joints)), after bounds and fixes: each tied variable's bounds become
 /// start x [f_lo, f_hi], f_lo = the largest lo/start, f_hi = the smallest hi/start of the family,
 /// so one coordinate moves every joint by the same factor and each stays inside its own bounds.
-/// A log family without a --bound (not Lambda) first gets each joint's range widened to cover
-/// start / 10 .. start x 10.
+/// A log family without a --bound (not Lambda, not kd) first gets each joint's range widened to
+/// cover start / 10 .. start x 10. kd with equal starts and ranges keeps its range (a scalar k_d).
 void tie_families(std::vector<Variable>& space, const TuneOptions& opt, std::size_t joints);
 
 /// Physical value of variable v at normalized coordinate u in [0, 1].

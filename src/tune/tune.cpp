@@ -35,7 +35,7 @@ std::string TuneOptions::validate() const {
   for (const std::string& t : tie.value_or(std::vector<std::string>{})) {
     const vars::Family* f = vars::find_family(t);
     if (!f || !f->per_joint)
-      return "--tie " + t + ": not a per-joint parameter (allowed: K1, Lambda, Gamma_W, err_M, err_knee, ctl_knee, share_fb)";
+      return "--tie " + t + ": not a per-joint parameter (allowed: K1, Lambda, kd, Gamma_W, err_M, err_knee, ctl_knee, share_fb)";
   }
   return "";
 }

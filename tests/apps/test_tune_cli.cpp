@@ -49,7 +49,8 @@ TEST(TuneCli, BadBoundsAndFixesExit2) {
   expect_refused("--fix kd=abc", "not a number");
   expect_refused("--controller pd", "not a snarc controller");
   expect_refused("--choices count=16,999", "[1, 256]");
-  expect_refused("--tie K1,kd", "--tie kd: not a per-joint parameter");
+  expect_refused("--tie K1,gamma_alpha", "--tie gamma_alpha: not a per-joint parameter");
+  expect_refused("--fix kd[2]=30", "joint index must be 0..1");
   expect_refused("--objective worst", "worst_e_f");
 }
 

@@ -15,7 +15,7 @@ snarc::core::ControllerParams<Scalar, 2, 16> certified_params() {
   p.control_sat = P::filled_sat(Scalar(10), Scalar(6));
   p.K1 = snarc::core::diag(snarc::core::Vec<Scalar, 2>{Scalar(20), Scalar(10)});
   p.Lambda = {Scalar(20), Scalar(20)};
-  p.kd = Scalar(30);
+  p.kd = {Scalar(30), Scalar(30)};
   p.Gamma_W = {Scalar(50), Scalar(50)};
   p.gamma_alpha = Scalar(0.5);
   p.alpha_bar = Scalar(2);

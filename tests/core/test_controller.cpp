@@ -65,6 +65,7 @@ Vec<double, 2> final_error(snarc::core::ControllerParams<double, 2, 16> p) {
 
 TEST(Controller, TermsFollowTheEquations) {
   auto p = snarc::test::certified_params();
+  p.kd = {30.0, 47.0};  // K_d = diag(k_d,i), unequal
   Ctl c;
   ASSERT_EQ(c.configure(p), Status::Ok);
   c.reset({0.1, -0.1});
@@ -80,8 +81,8 @@ TEST(Controller, TermsFollowTheEquations) {
   for (int i = 0; i < 2; ++i) {
     const double e = q[i] - r.q[i], z = q[i] - st.observer.q_hat[i];
     const double se = p.error_sat[i].value(e), sz = p.error_sat[i].value(z);
-    const double qhdo = r.qd[i] + p.kd * p.Lambda[i] * st.observer.integral[i];  // (16)
-    const double qhd = qhdo + p.Lambda[i] * sz + p.kd * z;                         // (15)
+    const double qhdo = r.qd[i] + p.kd[i] * p.Lambda[i] * st.observer.integral[i];  // (16)
+    const double qhd = qhdo + p.Lambda[i] * sz + p.kd[i] * z;                         // (15)
     const double qdo = qhd - p.Lambda[i] * sz;                                     // (7)
     const double qdr = r.qd[i] - p.Lambda[i] * se;                                 // (5)
     const double rhat = qhd - r.qd[i] + p.Lambda[i] * se + p.Lambda[i] * sz;       // (13)
@@ -214,8 +215,14 @@ TEST(Controller, ValidateNamesTheBrokenRule) {
   p.K1[1][0] = 30;  // symmetric but indefinite (20*10 < 900)
   EXPECT_EQ(p.validate(), Status::InvalidGain);
   p = base;
-  p.kd = 0;
-  EXPECT_EQ(p.validate(), Status::InvalidGain);
+  p.kd[1] = 0;
+  EXPECT_EQ(p.validate(&j), Status::InvalidGain);
+  EXPECT_EQ(j, 1u);
+  p.kd[1] = INFINITY;
+  EXPECT_EQ(p.validate(&j), Status::InvalidGain);
+  p.kd[1] = NAN;
+  EXPECT_EQ(p.validate(&j), Status::InvalidGain);
+  EXPECT_EQ(j, 1u);
   p = base;
   p.alpha0 = 3;  // outside [0, alpha_bar]
   EXPECT_EQ(p.validate(), Status::InvalidProjectionBound);
@@ -233,7 +240,7 @@ TEST(Controller, ValidateNamesTheBrokenRule) {
   Ctl c;
   ASSERT_EQ(c.configure(base), Status::Ok);
   p = base;
-  p.kd = -1;
+  p.kd[0] = -1;
   EXPECT_NE(c.configure(p), Status::Ok);
   EXPECT_EQ(c.params().kd, base.kd);
 }
@@ -286,7 +293,7 @@ TEST(Controller, GainConditions27And28TakeTheSlopeOfTheControlSaturation) {
 TEST(Controller, ParamsGainConditionsUseK1BoundAndKd) {
   auto p = snarc::test::certified_params();
   p.K1 = {{{3.0, 1.0}, {1.0, 2.0}}};  // Gershgorin bound 4 >= lambda_max = 3.618
-  p.kd = 20;
+  p.kd = {20, 20};
   EXPECT_DOUBLE_EQ(p.k1_max_bound(), 4.0);
   snarc::core::ModelBounds<double> b{};
   b.lambda_m = 1;
@@ -294,8 +301,56 @@ TEST(Controller, ParamsGainConditionsUseK1BoundAndKd) {
   EXPECT_EQ(p.check_gain_conditions_27_28(b), Status::GainCondition27Violated);
   b.lambda_d = 4.6;  // (28): needs kd > 8.5
   EXPECT_EQ(p.check_gain_conditions_27_28(b), Status::Ok);
-  p.kd = 8;
+  p.kd = {8, 8};
   EXPECT_EQ(p.check_gain_conditions_27_28(b), Status::GainCondition28Violated);
+}
+
+// (28) with K_d = diag(k_d,i): the proof's term r2^T M K_d r2 is bounded by k_d,m lambda_m less
+// (k_d,M - k_d,m)(lambda_M - lambda_m) / 2 times |r2|^2, so the smallest k_d,i decides when
+// M = m I, and a spread of M(q) costs more.
+TEST(Controller, GainCondition28PerJointUsesTheSmallestKd) {
+  auto p = snarc::test::certified_params();
+  p.K1 = {{{3.0, 1.0}, {1.0, 2.0}}};  // k_1M bound 4: (28) needs k_d > 8.5 at lambda_m = 1
+  snarc::core::ModelBounds<double> b{};
+  b.lambda_m = 1;
+  b.lambda_M = 1;
+  b.lambda_d = 4.6;
+  p.kd = {9, 20};
+  EXPECT_EQ(p.check_gain_conditions_27_28(b), Status::Ok);
+  p.kd = {20, 8};  // the largest passes, the smallest does not
+  EXPECT_EQ(p.check_gain_conditions_27_28(b), Status::GainCondition28Violated);
+  p.kd = {9, 10};
+  b.lambda_M = 1.2;  // 9 - 1 * 0.2 / 2 = 8.9 > 8.5
+  EXPECT_EQ(p.check_gain_conditions_27_28(b), Status::Ok);
+  p.kd = {9, 20};  // 9 - 11 * 0.2 / 2 = 7.9
+  EXPECT_EQ(p.check_gain_conditions_27_28(b), Status::GainCondition28Violated);
+  b.lambda_M = 0;  // unknown: unequal gains cannot be certified, equal ones are the paper's
+  p.kd = {9, 10};
+  EXPECT_EQ(p.check_gain_conditions_27_28(b), Status::GainCondition28Violated);
+  p.kd = {9, 9};
+  EXPECT_EQ(p.check_gain_conditions_27_28(b), Status::Ok);
+}
+
+// The bound behind it, on 2 x 2 matrices: lambda_min(sym(M K)) >= k_m l_m - (k_M - k_m)(l_M - l_m) / 2
+// for SPD M with eigenvalues in [l_m, l_M] and diagonal K in [k_m, k_M]; k_m l_m alone is wrong.
+TEST(Controller, GainCondition28BoundOfMKd) {
+  auto min_eig_sym = [](double m00, double m01, double m11, double k0, double k1) {
+    const double a = m00 * k0, c = m11 * k1, off = 0.5 * m01 * (k0 + k1);  // sym(M K)
+    return 0.5 * (a + c) - std::sqrt(0.25 * (a - c) * (a - c) + off * off);
+  };
+  // M with eigenvalues 0.1 and 1.9, K = diag(1, 100): k_m l_m = 0.1 > 0, yet sym(M K) is indefinite.
+  EXPECT_LT(min_eig_sym(1, 0.9, 1, 1, 100), 0.0);
+  EXPECT_GE(min_eig_sym(1, 0.9, 1, 1, 100), 0.1 - 99 * 1.8 / 2);
+  double worst = INFINITY;
+  for (int k = 0; k < 2000; ++k) {
+    const double th = 0.0031 * k, l0 = 0.5 + 0.37 * (k % 7), l1 = 0.5 + 0.61 * (k % 11);
+    const double c = std::cos(th), s = std::sin(th);
+    const double m00 = l0 * c * c + l1 * s * s, m11 = l0 * s * s + l1 * c * c, m01 = (l0 - l1) * c * s;
+    const double k0 = 5 + 3.0 * (k % 13), k1 = 5 + 2.0 * (k % 17);
+    const double bound = std::min(k0, k1) * std::min(l0, l1) - std::fabs(k0 - k1) * std::fabs(l0 - l1) / 2;
+    worst = std::min(worst, min_eig_sym(m00, m01, m11, k0, k1) - bound);
+  }
+  EXPECT_GE(worst, -1e-9);
 }
 
 TEST(Controller, FloatInstantiationTracksLikeDouble) {

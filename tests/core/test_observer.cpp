@@ -30,7 +30,8 @@ Errors run(double kd) {
   Errors e;
   for (int k = 0; k < 100000; ++k) {
     const double t = k * ts;
-    const auto o = snarc::core::observer_output(st, Vec<double, 1>{q(t)}, Vec<double, 1>{qd_des(t)}, lambda, kd, sat);
+    const auto o = snarc::core::observer_output(st, Vec<double, 1>{q(t)}, Vec<double, 1>{qd_des(t)}, lambda,
+                                                  Vec<double, 1>{kd}, sat);
     if (t >= 8.0) {
       e.z_max = std::max(e.z_max, std::abs(o.z[0]));
       e.v_max = std::max(e.v_max, std::abs(o.q_hat_dot[0] - qd(t)));
@@ -50,7 +51,7 @@ TEST(Observer, InitialConditions) {
   // z(0) = 0, so qhat_dot(0) = qd_d(0).
   const std::array<Saturation<double>, 2> sat{};
   const auto o = snarc::core::observer_output(st, Vec<double, 2>{0.1, -0.2}, Vec<double, 2>{1.0, 2.0},
-                                              Vec<double, 2>{10, 10}, 5.0, sat);
+                                              Vec<double, 2>{10, 10}, Vec<double, 2>{5, 5}, sat);
   EXPECT_EQ(o.z, (Vec<double, 2>{0, 0}));
   EXPECT_EQ(o.q_hat_dot, (Vec<double, 2>{1.0, 2.0}));
 }
@@ -76,7 +77,7 @@ TEST(Observer, StartRules) {
   const std::array<Saturation<double>, 2> sat{Saturation<double>{SaturationKind::LinearTanh, 0.1, 0.05},
                                               Saturation<double>{SaturationKind::Tanh, 0.1, 0.05}};
   const Vec<double, 2> lambda{20.0, 42.0}, q0{0.3, -0.4}, qd_d0{1.10, -0.71};
-  const double kd = 30;
+  const Vec<double, 2> kd{30.0, 45.0};
   ObserverState<double, 2> a, b;
   snarc::core::observer_reset(a, q0, qd_d0, lambda, kd, snarc::core::ObserverStart::IntegralZero);
   snarc::core::observer_reset(b, q0, qd_d0, lambda, kd, snarc::core::ObserverStart::EstimateAtRest);
@@ -84,9 +85,45 @@ TEST(Observer, StartRules) {
   const auto ob = snarc::core::observer_output(b, q0, qd_d0, lambda, kd, sat);
   for (std::size_t i = 0; i < 2; ++i) {
     EXPECT_EQ(a.integral[i], 0.0);
-    EXPECT_DOUBLE_EQ(b.integral[i], -qd_d0[i] / (kd * lambda[i]));
+    EXPECT_DOUBLE_EQ(b.integral[i], -qd_d0[i] / (kd[i] * lambda[i]));
     EXPECT_DOUBLE_EQ(oa.q_hat_dot[i], qd_d0[i]);
     EXPECT_NEAR(ob.q_hat_dot_o[i], 0.0, 1e-15);  // = -(Lambda s(z(0)) + k_d z(0)) with z(0) = 0
     EXPECT_NEAR(ob.q_hat_dot[i], 0.0, 1e-15);
+  }
+}
+
+// K_d = diag(k_d,i): the joints of (15)-(16) are decoupled, so a 3-joint observer with a
+// different k_d per joint is, bit for bit, three 1-joint observers with the scalar k_d,i.
+TEST(Observer, PerJointGainIsScalarObserverPerJoint) {
+  const std::array<Saturation<double>, 3> sat{Saturation<double>{SaturationKind::LinearTanh, 0.2, 0.1},
+                                              Saturation<double>{SaturationKind::Tanh, 0.1, 0.05},
+                                              Saturation<double>{SaturationKind::LinearTanh, 0.05, 0.02}};
+  const Vec<double, 3> lambda{30.0, 20.0, 45.0}, kd{10.0, 35.0, 120.0};
+  auto q = [](std::size_t i, double t) { return 0.3 * static_cast<double>(i + 1) * std::sin((1.1 + 0.4 * static_cast<double>(i)) * t); };
+  auto qd_des = [](std::size_t i, double t) { return 0.5 * std::cos(t + static_cast<double>(i)); };
+  for (auto start : {snarc::core::ObserverStart::IntegralZero, snarc::core::ObserverStart::EstimateAtRest}) {
+    ObserverState<double, 3> all;
+    std::array<ObserverState<double, 1>, 3> one;
+    snarc::core::observer_reset(all, Vec<double, 3>{q(0, 0), q(1, 0), q(2, 0)},
+                                Vec<double, 3>{qd_des(0, 0), qd_des(1, 0), qd_des(2, 0)}, lambda, kd, start);
+    for (std::size_t i = 0; i < 3; ++i)
+      snarc::core::observer_reset(one[i], Vec<double, 1>{q(i, 0)}, Vec<double, 1>{qd_des(i, 0)},
+                                  Vec<double, 1>{lambda[i]}, Vec<double, 1>{kd[i]}, start);
+    const double ts = 1e-3;
+    for (int k = 0; k < 3000; ++k) {
+      const double t = k * ts;
+      const auto o = snarc::core::observer_output(all, Vec<double, 3>{q(0, t), q(1, t), q(2, t)},
+                                                  Vec<double, 3>{qd_des(0, t), qd_des(1, t), qd_des(2, t)}, lambda, kd, sat);
+      for (std::size_t i = 0; i < 3; ++i) {
+        const auto oi = snarc::core::observer_output(one[i], Vec<double, 1>{q(i, t)}, Vec<double, 1>{qd_des(i, t)},
+                                                     Vec<double, 1>{lambda[i]}, Vec<double, 1>{kd[i]},
+                                                     std::array<Saturation<double>, 1>{sat[i]});
+        ASSERT_EQ(o.q_hat_dot[i], oi.q_hat_dot[0]) << "joint " << i << " step " << k;
+        ASSERT_EQ(o.q_hat_dot_o[i], oi.q_hat_dot_o[0]) << "joint " << i << " step " << k;
+        snarc::core::observer_advance(one[i], oi, ts);
+      }
+      snarc::core::observer_advance(all, o, ts);
+      for (std::size_t i = 0; i < 3; ++i) ASSERT_EQ(all.q_hat[i], one[i].q_hat[0]) << "joint " << i << " step " << k;
+    }
   }
 }

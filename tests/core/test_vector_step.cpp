@@ -83,11 +83,11 @@ snarc::core::ControllerParams<S, N, L> random_params(const Sines<S, N>& ref, sna
   for (std::size_t i = 0; i < N; ++i) {
     p.K1[i][i] = S(5);
     p.Lambda[i] = S(20);
+    p.kd[i] = S(20 + 7 * static_cast<int>(i));  // unequal k_d per joint
     p.Gamma_W[i] = S(200);
     p.weight_set.bound[i] = S(1.0);
     p.output_limit[i] = S(1e3);
   }
-  p.kd = S(30);
   p.gamma_alpha = S(0.1);
   p.alpha_bar = S(1.5);
   p.weight_set.kind = kind;

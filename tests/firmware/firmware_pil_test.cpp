@@ -395,13 +395,13 @@ TEST(FirmwareParams, EqualHostBuilderInFloat) {
   EXPECT_TRUE(same(fp.sigma_sup1, hp->sigma_sup1));
   for (std::size_t i = 0; i < 2; ++i) {
     EXPECT_TRUE(same(fp.Lambda[i], hp->Lambda[i]));
+    EXPECT_TRUE(same(fp.kd[i], hp->kd[i]));
     EXPECT_TRUE(same(fp.Gamma_W[i], hp->Gamma_W[i]));
     EXPECT_TRUE(same(fp.weight_set.bound[i], hp->weight_set.bound[i]));
     EXPECT_TRUE(same(fp.error_sat[i].M, hp->error_sat[i].M) && same(fp.error_sat[i].L, hp->error_sat[i].L));
     EXPECT_TRUE(same(fp.control_sat[i].M, hp->control_sat[i].M) && same(fp.control_sat[i].L, hp->control_sat[i].L));
     for (std::size_t j = 0; j < 2; ++j) EXPECT_TRUE(same(fp.K1[i][j], hp->K1[i][j]));
   }
-  EXPECT_TRUE(same(fp.kd, hp->kd));
   EXPECT_TRUE(same(fp.gamma_alpha, hp->gamma_alpha));
   EXPECT_TRUE(same(fp.gamma_d.gamma0, hp->gamma_d.gamma0));
   EXPECT_TRUE(same(fp.alpha_bar, hp->alpha_bar));

@@ -56,7 +56,10 @@ TEST(Loader, RandomOverridesRoundTrip) {
     const auto u = [&](double a, double b) { return snarc::test::uniform(g, a, b); };
     char buf[512];
     std::snprintf(buf, sizeof buf, "%.17g", u(5, 50));
+    // kd as one number or, every other case, one per joint.
     std::vector<std::string> sets{"controllers[0].kd=" + std::string(buf)};
+    if (k % 2) std::snprintf(buf, sizeof buf, "controllers[0].kd=[%.17g,%.17g]", u(5, 50), u(5, 50));
+    if (k % 2) sets[0] = buf;
     std::snprintf(buf, sizeof buf, "controllers[eq29].Lambda=[%.17g,%.17g]", u(1, 80), u(1, 80));
     sets.emplace_back(buf);
     std::snprintf(buf, sizeof buf, "plant.joints[1].damping=%.17g", u(0, 3));
@@ -94,7 +97,7 @@ TEST(Loader, DefaultsFilled) {
   EXPECT_EQ(c.type, sim::ControllerType::Snarc);
   EXPECT_EQ(c.snarc.K1, (std::vector<double>{1, 0, 0, 1}));
   EXPECT_EQ(c.snarc.Lambda, (std::vector<double>{40, 40}));
-  EXPECT_EQ(c.snarc.kd, sim::SnarcSpec{}.kd);
+  EXPECT_EQ(c.snarc.kd, (std::vector<double>{18, 18}));
   EXPECT_EQ(c.snarc.network.count, sim::NetworkSpec{}.count);
   EXPECT_EQ(c.snarc.network.placement, sim::NetworkSpec{}.placement);
   EXPECT_EQ(s.uncertainty.mass, sim::UncertaintySpec{}.mass);
@@ -162,6 +165,28 @@ TEST(Loader, ObserverStart) {
   const ScenarioError e = error_of("controllers:\n  - name: c\n    observer_start: rest\n");
   EXPECT_EQ(e.field(), "controllers[0].observer_start");
   EXPECT_NE(e.allowed().find("at_rest"), std::string::npos) << e.allowed();
+}
+
+// kd: one number for every joint or one per joint; dumped as a number when all are equal,
+// else as a list, and reloaded identically (also through --set).
+TEST(Loader, KdPerJoint) {
+  const sim::Scenario s = load_scenario_text("controllers:\n  - name: c\n    kd: [30, 40.5]\n", "k.yaml");
+  EXPECT_EQ(s.controllers[0].snarc.kd, (std::vector<double>{30, 40.5}));
+  const std::string d = dump_scenario(s);
+  EXPECT_NE(d.find("kd: [30, 40.5]\n"), std::string::npos) << d;
+  const sim::Scenario r = load_scenario_text(d, "d.yaml");
+  EXPECT_EQ(r.controllers[0].snarc.kd, s.controllers[0].snarc.kd);
+  EXPECT_EQ(dump_scenario(r), d);
+  const sim::Scenario one = load_scenario(kPaper, {"controllers[eq29].kd=[25, 25]"});
+  EXPECT_EQ(one.controllers[0].snarc.kd, (std::vector<double>{25, 25}));
+  EXPECT_NE(dump_scenario(one).find("kd: 25\n"), std::string::npos);
+  const sim::Scenario two = load_scenario(kPaper, {"controllers[eq29].kd=[25, 35]"});
+  EXPECT_EQ(two.controllers[0].snarc.kd, (std::vector<double>{25, 35}));
+  EXPECT_EQ(two.controllers[1].snarc.kd, (std::vector<double>{25, 35}));  // base: eq29
+  const ScenarioError e = error_of("controllers:\n  - name: c\n    kd: [30, 40, 50]\n");
+  EXPECT_EQ(e.field(), "controllers[0].kd");
+  EXPECT_EQ(e.line(), 3);
+  EXPECT_NE(e.allowed().find("a number or a sequence of 2"), std::string::npos) << e.allowed();
 }
 
 // timing.settle_time: default 1 s, given, and outside [0, duration).

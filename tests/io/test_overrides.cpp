@@ -30,7 +30,7 @@ TEST(Overrides, SetValues) {
   const auto s = load_scenario(kPaper, {"controllers[0].kd=20", "timing.duration=30", "initial.q=[0.1, 0.2]",
                                         "controllers[tanh].Lambda=[10,11]", "plant.joints[1].motor.R=2.5",
                                         "controllers[pd].Kp=50", "trajectory.elbow=up"});
-  EXPECT_EQ(s.controllers[0].snarc.kd, 20.0);
+  EXPECT_EQ(s.controllers[0].snarc.kd, (std::vector<double>{20, 20}));
   EXPECT_EQ(s.duration, 30.0);
   EXPECT_EQ(s.q0, (std::vector<double>{0.1, 0.2}));
   EXPECT_EQ(s.controllers[1].snarc.Lambda, (std::vector<double>{10, 11}));
@@ -43,8 +43,11 @@ TEST(Overrides, SetValues) {
 // Later overrides win; a base-derived controller sees its own override only.
 TEST(Overrides, OrderAndInheritance) {
   const auto s = load_scenario(kPaper, {"controllers[1].kd=5", "controllers[1].kd=6"});
-  EXPECT_EQ(s.controllers[1].snarc.kd, 6.0);
-  EXPECT_EQ(s.controllers[0].snarc.kd, 30.0);
+  EXPECT_EQ(s.controllers[1].snarc.kd, (std::vector<double>{6, 6}));
+  EXPECT_EQ(s.controllers[0].snarc.kd, (std::vector<double>{30, 30}));
+  // kd per joint, as Lambda: a sequence of one per joint.
+  const auto l = load_scenario(kPaper, {"controllers[1].kd=[5, 7.5]"});
+  EXPECT_EQ(l.controllers[1].snarc.kd, (std::vector<double>{5, 7.5}));
 }
 
 // Unknown keys, bad values, bad indices: reported against the --set.
@@ -55,6 +58,11 @@ TEST(Overrides, Errors) {
   e = error_with({"controllers[0].kd=-1"});
   EXPECT_EQ(e.field(), "controllers[0].kd");
   EXPECT_EQ(e.found(), "-1");
+  e = error_with({"controllers[0].kd=[30, -2]"});
+  EXPECT_EQ(e.field(), "controllers[0].kd[1]");
+  EXPECT_EQ(e.found(), "-2");
+  e = error_with({"controllers[0].kd=[30, 40, 50]"});
+  EXPECT_EQ(e.field(), "controllers[0].kd");
   e = error_with({"controllers[9].kd=1"});
   EXPECT_EQ(e.field(), "controllers[9]");
   e = error_with({"controllers[nope].kd=1"});

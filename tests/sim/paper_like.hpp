@@ -18,7 +18,7 @@ inline sim::ControllerSpec eq29_controller() {
   s.control_sat = {{SaturationKind::LinearTanh, 6.0, 4.8}, {SaturationKind::LinearTanh, 6.0, 4.8}};
   s.K1 = {5, 0, 0, 5};
   s.Lambda = {20, 20};
-  s.kd = 30;
+  s.kd = {30, 30};
   s.Gamma_W = {200, 200};
   s.gamma_alpha = 0.1;
   s.network.count = 32;

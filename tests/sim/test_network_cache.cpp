@@ -76,10 +76,11 @@ TEST(NetworkCache, AnyChangeOfTheKeyMisses) {
   EXPECT_EQ(network_cache_stats().hits, 0u);
   // Gains are not part of the design: a hit, and the gains are the new ones.
   s = base;
-  s.controllers[0].snarc.kd = 31;
+  s.controllers[0].snarc.kd = {31, 32};
   ASSERT_EQ(build(s, *p), "");
   EXPECT_EQ(network_cache_stats().hits, 1u);
-  EXPECT_EQ(p->kd, 31.0);
+  EXPECT_EQ(p->kd[0], 31.0);
+  EXPECT_EQ(p->kd[1], 32.0);
   EXPECT_TRUE(same_design(*p0, *p));
 }
 

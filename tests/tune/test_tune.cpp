@@ -149,7 +149,9 @@ TEST(Tune, TiedFamiliesMoveEveryJointByOneFactor) {
   tune::TuneOptions o = small_opts(12);
   o.holdout = 0;
   o.tie = std::vector<std::string>{"K1", "Gamma_W"};
-  const auto untied = tune::coordinates(tune::make_space(s, 0, small_opts(12)));  // 2 joints: none tied by default
+  tune::TuneOptions none = small_opts(12);
+  none.tie = std::vector<std::string>{};
+  const auto untied = tune::coordinates(tune::make_space(s, 0, none));
   const tune::TuneResult r = tune::tune(s, o);
   const auto coords = tune::coordinates(r.space);
   EXPECT_EQ(coords.size() + 2, untied.size()) << "two families of two joints: two coordinates fewer";
@@ -180,7 +182,7 @@ TEST(Tune, TiedFamiliesMoveEveryJointByOneFactor) {
       EXPECT_FALSE(v.tied) << v.name << ": one joint left, nothing to tie";
     }
   }
-  o.tie = std::vector<std::string>{"kd"};
+  o.tie = std::vector<std::string>{"gamma_alpha"};
   EXPECT_NE(o.validate().find("not a per-joint parameter"), std::string::npos);
 }
 
@@ -192,15 +194,63 @@ TEST(Tune, ArmsOfThreeOrMoreJointsTieByDefault) {
   const auto tied = tune::make_space(s, c, o);
   std::size_t n_tied = 0;
   for (const auto& v : tied) n_tied += v.tied ? 1 : 0;
-  EXPECT_EQ(n_tied, 4u * 6u) << "K1, Lambda, Gamma_W and share_fb of 6 joints";
+  EXPECT_EQ(n_tied, 5u * 6u) << "K1, Lambda, kd, Gamma_W and share_fb of 6 joints";
   const auto k1 = std::find_if(tied.begin(), tied.end(), [](const tune::Variable& v) { return v.name == "K1[0]"; });
   ASSERT_NE(k1, tied.end());
   EXPECT_LE(k1->lo, k1->value / 10 * (1 + 1e-12)) << "a decade below the start";
   EXPECT_GE(k1->hi, k1->value * 10 * (1 - 1e-12)) << "a decade above the start";
   o.tie = std::vector<std::string>{};
   const auto untied = tune::make_space(s, c, o);
-  EXPECT_EQ(tune::coordinates(untied).size(), tune::coordinates(tied).size() + 4u * 5u);
+  EXPECT_EQ(tune::coordinates(untied).size(), tune::coordinates(tied).size() + 5u * 5u);
   EXPECT_NE(o.fingerprint(), tune::TuneOptions{}.fingerprint());
+}
+
+// kd per joint: tied by default on 2 joints too, with the scalar k_d's own range (one coordinate,
+// the search of a scalar kd); untied, each joint's k_d is searched alone.
+TEST(Tune, KdTiedByDefaultAndSearchedPerJointWhenUntied) {
+  const sim::Scenario s = short_paper();
+  tune::TuneOptions o = small_opts(10);
+  o.holdout = 0;
+  const auto space = tune::make_space(s, 0, o);
+  std::vector<const tune::Variable*> kd;
+  for (const auto& v : space)
+    if (v.family == "kd") kd.push_back(&v);
+  ASSERT_EQ(kd.size(), 2u);
+  EXPECT_EQ(kd[0]->name, "kd[0]");
+  EXPECT_EQ(kd[1]->name, "kd[1]");
+  for (const auto* v : kd) {
+    EXPECT_TRUE(v->tied);
+    EXPECT_EQ(v->lo, 0.5) << "the family's default lower bound, not start x factor";
+    EXPECT_EQ(v->hi, o.stability_margin / s.sample_period) << "the sampled-time rule's limit";
+  }
+  tune::TuneOptions none = o;
+  none.tie = std::vector<std::string>{};
+  EXPECT_EQ(tune::coordinates(tune::make_space(s, 0, none)).size(), tune::coordinates(space).size() + 1);
+  // Untied, kd[0] fixed: kd[1] alone moves.
+  none.fixes.push_back({"kd[0]", 18});
+  const tune::TuneResult r = tune::tune(s, none);
+  const std::string csv = tune::history_csv(r, none.fingerprint());
+  EXPECT_NE(csv.find(",kd[0],kd[1],"), std::string::npos);
+  std::size_t k0 = 0, k1 = 0;
+  for (std::size_t k = 0; k < r.space.size(); ++k) {
+    if (r.space[k].name == "kd[0]") k0 = k;
+    if (r.space[k].name == "kd[1]") k1 = k;
+  }
+  ASSERT_TRUE(r.space[k0].fixed && !r.space[k1].fixed && !r.space[k1].tied);
+  bool differ = false;
+  for (const auto& e : r.history) {
+    EXPECT_EQ(e.values[k0], 18.0);
+    differ = differ || e.values[k1] != e.values[k0];
+  }
+  EXPECT_TRUE(differ) << "kd[1] was searched";
+  // A bound on one joint unties it from the other: each is then searched alone.
+  tune::TuneOptions one = o;
+  one.bounds = {{"kd[1]", 5, 60}};
+  for (const auto& v : tune::make_space(s, 0, one))
+    if (v.family == "kd") {
+      EXPECT_FALSE(v.tied) << v.name;
+      if (v.name == "kd[1]") EXPECT_EQ(v.hi, 60.0);
+    }
 }
 
 TEST(Tune, WorstJointObjectiveIsRelativeToTheStartsWorstJoint) {

@@ -91,7 +91,7 @@ bool controller_params(::snarc::core::ControllerParams<S, 2, L>& p) {
   p.K1[1][1] = S(5.0);
   p.Lambda[0] = S(20.0); p.Gamma_W[0] = S(200.0); p.output_limit[0] = S(24.0);
   p.Lambda[1] = S(20.0); p.Gamma_W[1] = S(200.0); p.output_limit[1] = S(24.0);
-  p.kd = S(30.0);
+  p.kd[0] = S(30.0); p.kd[1] = S(30.0);
   p.gamma_alpha = S(0.10000000000000001);
   p.gamma_d.gamma0 = S(150.0); p.gamma_d.gamma_inf = S(150.0); p.gamma_d.tau = S(0.0);
   p.nu = S(0.27850000000000003);

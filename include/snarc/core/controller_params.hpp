@@ -67,7 +67,7 @@ struct ControllerParams {
   std::array<Saturation<Scalar>, N> control_sat = filled_sat(Scalar(12), Scalar(8));
   Mat<Scalar, N, N> K1 = diag(filled<Scalar, N>(Scalar(1)));  ///< symmetric positive definite
   Vec<Scalar, N> Lambda = filled<Scalar, N>(Scalar(40));      ///< diagonal of Lambda, 1/s
-  Scalar kd = Scalar(18);                                     ///< observer gain, 1/s
+  Vec<Scalar, N> kd = filled<Scalar, N>(Scalar(18));         ///< diagonal of K_d (observer), 1/s
   Vec<Scalar, N> Gamma_W = filled<Scalar, N>(Scalar(2));      ///< diagonal of Gamma_W in (11)
   Scalar gamma_alpha = Scalar(0.1);                           ///< (12)
   GammaD<Scalar> gamma_d{};                                   ///< (10)
@@ -115,12 +115,12 @@ struct ControllerParams {
       if (Status s = error_sat[i].validate(); !ok(s)) return s;
       if (Status s = control_sat[i].validate(); !ok(s)) return s;
       if (!math::isfinite(Lambda[i]) || !(Lambda[i] > Scalar(0))) return Status::InvalidGain;
+      if (!math::isfinite(kd[i]) || !(kd[i] > Scalar(0))) return Status::InvalidGain;
       if (!math::isfinite(Gamma_W[i]) || Gamma_W[i] < Scalar(0)) return Status::InvalidGain;
       if (!math::isfinite(output_limit[i]) || !(output_limit[i] > Scalar(0))) return Status::InvalidActuatorLimit;
     }
     if (joint) *joint = 0;
     if (!symmetric_positive_definite(K1)) return Status::InvalidGain;
-    if (!math::isfinite(kd) || !(kd > Scalar(0))) return Status::InvalidGain;
     if (!math::isfinite(gamma_alpha) || gamma_alpha < Scalar(0)) return Status::InvalidGain;
     if (!math::isfinite(nu) || !(nu > Scalar(0))) return Status::InvalidGain;
     if (Status s = gamma_d.validate(); !ok(s)) return s;
@@ -157,7 +157,8 @@ struct ControllerParams {
   }
 
   /// (27)-(28) for these gains and user-supplied model bounds: s'_MM from control_sat (the
-  /// outer saturation of (10)), k_1M bounded by k1_max_bound(), k_d = kd.
+  /// outer saturation of (10)), k_1M bounded by k1_max_bound(), K_d = diag(kd) (see
+  /// check_conditions_27_28 for unequal kd_i).
   [[nodiscard]] Status check_gain_conditions_27_28(const ModelBounds<Scalar>& b) const {
     return check_conditions_27_28(control_sat, k1_max_bound(), kd, b);
   }

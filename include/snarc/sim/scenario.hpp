@@ -94,7 +94,7 @@ struct SnarcSpec {
   std::vector<SaturationSpec> control_sat;  ///< per joint, bound M in output units (V)
   std::vector<double> K1;                   ///< N x N row-major, symmetric positive definite
   std::vector<double> Lambda;               ///< per joint, 1/s
-  double kd = 18.0;
+  std::vector<double> kd;                   ///< per joint (diagonal of K_d in (15)-(16)), 1/s
   std::vector<double> Gamma_W;              ///< per joint
   double gamma_alpha = 0.1;
   core::GammaD<double> gamma_d{};

@@ -185,7 +185,8 @@ std::string build_snarc_params(const SnarcSpec& spec, const ReferenceFn<N>& ref,
   // Per-joint vectors must have N entries.
   const std::pair<const char*, std::size_t> sizes[] = {
       {"error_sat", spec.error_sat.size()}, {"control_sat", spec.control_sat.size()},
-      {"Lambda", spec.Lambda.size()},       {"Gamma_W", spec.Gamma_W.size()}};
+      {"Lambda", spec.Lambda.size()},       {"kd", spec.kd.size()},
+      {"Gamma_W", spec.Gamma_W.size()}};
   for (const auto& [what, got] : sizes)
     if (got != N) return detail::joint_msg(what, got, N);
   if (spec.weight_set == core::WeightSetKind::Frobenius ? spec.w_bar.empty() : spec.w_bar.size() != N)
@@ -197,11 +198,11 @@ std::string build_snarc_params(const SnarcSpec& spec, const ReferenceFn<N>& ref,
     p.error_sat[i] = {spec.error_sat[i].kind, spec.error_sat[i].M, spec.error_sat[i].L};
     p.control_sat[i] = {spec.control_sat[i].kind, spec.control_sat[i].M, spec.control_sat[i].L};
     p.Lambda[i] = spec.Lambda[i];
+    p.kd[i] = spec.kd[i];
     p.Gamma_W[i] = spec.Gamma_W[i];
     p.output_limit[i] = limit[i];
     for (std::size_t j = 0; j < N; ++j) p.K1[i][j] = spec.K1[i * N + j];
   }
-  p.kd = spec.kd;
   p.gamma_alpha = spec.gamma_alpha;
   p.gamma_d = spec.gamma_d;
   p.nu = spec.nu;

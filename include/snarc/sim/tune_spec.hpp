@@ -39,7 +39,7 @@ struct TuneSpec {
   std::size_t evals = 200;             ///< evaluation budget (start included)
   double time = 0;                     ///< wall-clock budget, s; 0 = none
   std::uint64_t seed = 1;
-  double margin = 0.5;                 ///< sampled-time rule Ts * max(kd, Lambda_i) <= margin
+  double margin = 0.5;                 ///< sampled-time rule Ts * max(kd_i, Lambda_i) <= margin
   std::string global = "crs2";         ///< crs2 | esch | mlsl | none
   std::string local = "bobyqa";        ///< bobyqa | sbplx | none
   double global_fraction = 0.6;

@@ -26,7 +26,7 @@ enum class Scale { Linear, Log };
 /// [lo, hi] (on a log scale when scale is Log); a fixed one keeps `value`. `choices` non-empty:
 /// a discrete set (the network width l), searched by index.
 struct Variable {
-  std::string name;        ///< e.g. "K1[0]", "kd", "share_fb[1]", "count"
+  std::string name;        ///< e.g. "K1[0]", "kd[1]", "share_fb[1]", "count"
   std::string family;      ///< "K1", "kd", ...: the name without the joint index
   double lo = 0, hi = 0;   ///< bounds (physical units)
   double vlo = 0, vhi = 0; ///< validity: any value outside is refused
@@ -86,6 +86,14 @@ struct Evaluation {
 /// The families tied when TuneOptions::tie is unset and the arm has 3 or more joints.
 inline const std::vector<std::string> kAutoTie{"K1", "Lambda", "Gamma_W", "share_fb"};
 
+/// The tie when TuneOptions::tie is unset: kd on every arm (the paper's scalar k_d, searched as
+/// that one scalar), plus kAutoTie on 3 or more joints.
+inline std::vector<std::string> default_tie(std::size_t joints) {
+  std::vector<std::string> t = joints >= 3 ? kAutoTie : std::vector<std::string>{};
+  t.push_back("kd");
+  return t;
+}
+
 /// Objective value given to the optimiser for a rejected candidate / a diverged draw.
 inline constexpr double kRejectedObjective = 1e4;
 inline constexpr double kDivergedObjective = 1e3;
@@ -106,8 +114,8 @@ struct TuneOptions {
   std::vector<double> count_choices;  ///< allowed network widths l; empty = l fixed at the start's
   /// Per-joint families searched as one common factor on the start's per-joint values ("K1",
   /// "Lambda", ...): one search coordinate per family instead of one per joint. A joint with its
-  /// own --bound or --fix (NAME[j]) is searched or fixed alone. Unset: kAutoTie on arms of 3 or
-  /// more joints, none on fewer; an empty list ties nothing.
+  /// own --bound or --fix (NAME[j]) is searched or fixed alone. Unset: default_tie(joints)
+  /// (kd, plus kAutoTie on 3 or more joints); an empty list ties nothing.
   std::optional<std::vector<std::string>> tie;
   Objective objective = Objective::FinalError;
   double weight_rms = 0.2;         ///< weight of mean_j rms(e_j)/rms(e_j)(start)
@@ -123,7 +131,7 @@ struct TuneOptions {
   double global_fraction = 0.6;    ///< share of max_evals (and of max_time_s) for the global stage
   GlobalAlgo global = GlobalAlgo::Crs2;
   LocalAlgo local = LocalAlgo::Bobyqa;
-  double stability_margin = 0.5;   ///< sampled-time rule: Ts * max(k_d, Lambda_i) <= this
+  double stability_margin = 0.5;   ///< sampled-time rule: Ts * max(k_d,i, Lambda_i) <= this
   /// Evaluations of an earlier run with the same options (resume): replayed instead of
   /// simulated while the optimiser asks for the same points.
   std::vector<Evaluation> replay;

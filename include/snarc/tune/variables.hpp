@@ -33,7 +33,7 @@ inline constexpr double kInf = std::numeric_limits<double>::infinity();
 inline constexpr Family kFamilies[] = {
     {"K1", true, FamilyScale::Log, 0.01, 100, 0, kInf, true, true, false, "diagonal of K1, output units per rad/s"},
     {"Lambda", true, FamilyScale::Log, 0.6, 0, 0, kInf, true, true, false, "diagonal of Lambda, 1/s"},
-    {"kd", false, FamilyScale::Log, 0.5, 0, 0, kInf, true, true, false, "observer gain k_d, 1/s"},
+    {"kd", true, FamilyScale::Log, 0.5, 0, 0, kInf, true, true, false, "diagonal of K_d (observer gain k_d), 1/s"},
     {"Gamma_W", true, FamilyScale::Log, 0.01, 1e4, 0, kInf, false, true, false, "learning rate Gamma_W"},
     {"gamma_alpha", false, FamilyScale::Log, 1e-3, 10, 0, kInf, false, true, false, "adaptation rate gamma_alpha"},
     {"gamma_d", false, FamilyScale::Log, 1, 1e4, 0, kInf, true, true, false, "gamma_d (gamma0; gamma_inf scaled alike)"},

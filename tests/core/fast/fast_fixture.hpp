@@ -23,11 +23,11 @@ core::ControllerParams<double, N, L> to_double(const core::ControllerParams<floa
     d.control_sat[i] = sat(f.control_sat[i]);
     for (std::size_t j = 0; j < N; ++j) d.K1[i][j] = f.K1[i][j];
     d.Lambda[i] = f.Lambda[i];
+    d.kd[i] = f.kd[i];
     d.Gamma_W[i] = f.Gamma_W[i];
     d.weight_set.bound[i] = f.weight_set.bound[i];
     d.output_limit[i] = f.output_limit[i];
   }
-  d.kd = f.kd;
   d.gamma_alpha = f.gamma_alpha;
   d.gamma_d = {f.gamma_d.gamma0, f.gamma_d.gamma_inf, f.gamma_d.tau};
   d.nu = f.nu;
@@ -67,7 +67,7 @@ core::ControllerParams<float, 2, L> trajectory_params() {
   using P = core::ControllerParams<float, 2, L>;
   P p;
   p.Lambda = {46.0f, 42.0f};
-  p.kd = 18.0f;
+  p.kd = {18.0f, 18.0f};
   p.K1 = core::diag(core::Vec<float, 2>{4.0f, 4.0f});
   p.Gamma_W = {20.0f, 20.0f};
   p.alpha_bar = 2.0f;

@@ -164,7 +164,8 @@ TEST(FastController, CappedClosedLoopMatchesExactDouble) {
 // 1 kHz observer sees, random phase jumps of
 // the reference, random sample periods); every step accepted; outputs compared.
 TEST(FastController, RandomInputsMatchExactDouble) {
-  const auto pf = snarc::test::fast::trajectory_params<32>();
+  auto pf = snarc::test::fast::trajectory_params<32>();
+  pf.kd = {18.0f, 40.0f};  // unequal k_d per joint
   core::Controller<double, 2, 32> exact;
   static core::fast::Controller<2, 32> fast;
   ASSERT_EQ(exact.configure(snarc::test::fast::to_double(pf)), Status::Ok);
@@ -201,7 +202,8 @@ TEST(FastController, RandomInputsMatchExactDouble) {
 // 80, so that the controller switches between the fixed-point and the float signal paths with
 // the same state; every output against Controller<double>.
 TEST(FastController, EnvelopeCrossingMatchesExactDouble) {
-  const auto pf = snarc::test::fast::trajectory_params<32>();
+  auto pf = snarc::test::fast::trajectory_params<32>();
+  pf.kd = {40.0f, 18.0f};  // unequal k_d per joint
   core::Controller<double, 2, 32> exact;
   core::Controller<float, 2, 32> flt;
   static core::fast::Controller<2, 32> fast;

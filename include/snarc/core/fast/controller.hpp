@@ -11,7 +11,7 @@
 //     regrouped (float rounding differs);
 //   - observer, errors, feedback, the W_hat gain and the robust term's tanh argument are fixed
 //     point (FixedSignals: Q26 angles, Q(fv) rates) for samples inside its envelope (|q|, |q_d|,
-//     |z| < 8 rad, |qd_d|, |kd Lambda int s(z)| < 16 rad/s), float as in the exact controller
+//     |z| < 8 rad, |qd_d|, |kd_i Lambda_i int s(z)| < 16 rad/s), float as in the exact controller
 //     outside it; alpha_hat and the sum of the three terms are float;
 //   - a W_hat update larger than twice the bound in one step (|Ts Gamma_i r_i| > 2 wbar_i) is
 //     clipped to it (counted in gain_clip_count()); the row-ball projection rounds inwards by
@@ -61,7 +61,7 @@ class Controller {
       esat_[i] = FastSaturation::from(p.error_sat[i]);
       csat_[i] = FastSaturation::from(p.control_sat[i]);
       lambda_[i] = p.Lambda[i];
-      kd_lambda_[i] = p.kd * p.Lambda[i];
+      kd_lambda_[i] = p.kd[i] * p.Lambda[i];
       out_lim_[i] = p.output_limit[i];
       out_lim_bits_[i] = fx::bits(p.output_limit[i]);
       ws_scale_[i] = p.weight_set.kind == WeightSetKind::Frobenius ? p.weight_set.bound[0] : p.weight_set.bound[i];
@@ -270,7 +270,7 @@ class Controller {
       // dq = qhat_dot - qd_d = kd Lambda int s(z) + Lambda s(z) + kd z, by (15)-(16);
       // kint_ holds kd Lambda int s(z).
       const float ls_z = lambda_[i] * s_z[i];
-      const float dq = kint_[i] + ls_z + kd_ * z[i];
+      const float dq = kint_[i] + ls_z + kd_[i] * z[i];
       qhd[i] = qd_d[i] + dq;
       tm_.e[i] = q[i] - q_d[i];
       const float a = dq + lambda_[i] * esat_[i].value(tm_.e[i]);
@@ -465,9 +465,9 @@ class Controller {
   std::array<FastSaturation, N> esat_{}, csat_{};
   Mat<float, N, N> K1_{};
   bool k1_diag_ = true;
-  Vec<float, N> lambda_{}, kd_lambda_{}, out_lim_{}, ws_scale_{}, gw_to_fix_{};
+  Vec<float, N> lambda_{}, kd_{}, kd_lambda_{}, out_lim_{}, ws_scale_{}, gw_to_fix_{};
   std::array<std::uint32_t, N> out_lim_bits_{};
-  float kd_ = 0.0f, gamma_alpha_ = 0.0f, nu_ = 0.0f, alpha_bar_ = 1.0f, alpha0_ = 0.0f;
+  float gamma_alpha_ = 0.0f, nu_ = 0.0f, alpha_bar_ = 1.0f, alpha0_ = 0.0f;
   float nu_inv_gamma0_ = 0.0f, inv_tau_ = 0.0f;
   bool gamma_varies_ = false;
   GammaD<float> gamma_d_{};

@@ -8,13 +8,13 @@
 //   angles q, q_d, z = q - q_hat, e = q - q_d, s(z), s(e), q_hat:  Q26, |q|, |q_d|, |z| < 8 rad
 //     (so |e| < 16 rad < 2^30 units);
 //   rates qd_d, k_d Lambda int s(z), dq = qhat_dot - qd_d, qhat_dot, a, r_hat, v = qd_o - qd_r:
-//     Q(fv), |qd_d|, |k_d Lambda int s(z)| < 16 rad/s, fv the largest with
-//     Vb 2^fv <= 2^31 (1 - 2^-7), Vb = 32 + k_d Z + Lambda_i (2 min(Z, M_e) + min(16, M_e)),
-//     Z = min(jump_limit, 8): every rate is a sum of terms bounded by these (plus a few units
-//     of rounding), so no sum can overflow 32 bits.
+//     Q(fv), |qd_d|, |k_d,i Lambda_i int s(z)| < 16 rad/s, fv the largest with
+//     Vb 2^fv <= 2^31 (1 - 2^-7), Vb = max_i (32 + k_d,i Z + Lambda_i (2 min(Z, M_e) + min(16, M_e))),
+//     Z = min(jump_limit, 8): every rate of joint i is a sum of terms bounded by joint i's
+//     value (plus a few units of rounding), so no sum can overflow 32 bits.
 //   Products with constants: Gain (exact 24-bit mantissa, one 32x32 -> 64 multiply, rounded);
 //     unclamped (apply_exact) where configure() has bounded the result, which needs the gain
-//     not to be big: configure() checks Lambda, k_d, K1 and the Ts products at 2 max_sample_period.
+//     not to be big: configure() checks Lambda, K_d, K1 and the Ts products at 2 max_sample_period.
 //   Saturations: FastSaturation::value_q (Q26 -> Q26) and value_frac (the control saturation,
 //     its input directly in its own Q(frac), clamped at L + 9 w, where s = +-M anyway).
 // Error budget against the same expressions in exact arithmetic (each term at most):
@@ -54,7 +54,7 @@ struct FixedSignals {
   // to float (ties to even), as in the float path.
   static constexpr int kQhExtra = 26, kKiExtra = 20;
   std::array<fx::Gain, N> lambda{}, k1{};  ///< Q26 -> Q(fv); Q(fv) -> control saturation's Q(frac)
-  fx::Gain kd{};                           ///< Q26 -> Q(fv)
+  std::array<fx::Gain, N> kd{};            ///< Q26 -> Q(fv)
   // Products with Ts (set_ts): q_hat step Q(fv) -> Q(fv + 26), integral step Q26 -> Q(fv + 20),
   // W_hat gain Q(fv) -> Q2 of the bound.
   fx::Gain ts{};
@@ -73,21 +73,21 @@ struct FixedSignals {
     for (std::size_t i = 0; i < N; ++i) {
       if (csat[i].kind == SaturationKind::Identity || !esat[i].set_input_format(kQa)) return false;
       const double me = esat[i].kind != SaturationKind::Identity ? static_cast<double>(esat[i].M) : 16.0;
-      const double v = 32.0 + static_cast<double>(p.kd) * Z +
+      const double v = 32.0 + static_cast<double>(p.kd[i]) * Z +
                        static_cast<double>(p.Lambda[i]) * (2.0 * std::fmin(Z, me) + std::fmin(16.0, me));
       vb = std::fmax(vb, v);
     }
     fv = static_cast<int>(std::floor(std::log2(0x1p31 * (1.0 - 0x1p-7) / vb)));
     if (fv < 12) return false;
-    kd = fx::Gain::from(p.kd, kQa, fv);
-    bool big = kd.big;
+    bool big = false;
     for (std::size_t i = 0; i < N; ++i) {
+      kd[i] = fx::Gain::from(p.kd[i], kQa, fv);
       lambda[i] = fx::Gain::from(p.Lambda[i], kQa, fv);
       k1[i] = fx::Gain::from(p.K1[i][i], fv, csat[i].frac);
-      big = big || lambda[i].big || k1[i].big;
+      big = big || kd[i].big || lambda[i].big || k1[i].big;
       // The Ts products at the longest period (twice, for their float rounding) must not
       // saturate either.
-      big = big || fx::Gain::from(2.0f * p.safety.max_sample_period * p.kd * p.Lambda[i], kQa, fv + kKiExtra).big;
+      big = big || fx::Gain::from(2.0f * p.safety.max_sample_period * p.kd[i] * p.Lambda[i], kQa, fv + kKiExtra).big;
     }
     big = big || fx::Gain::from(2.0f * p.safety.max_sample_period, fv, fv + kQhExtra).big;
     enabled = !big;
@@ -132,7 +132,7 @@ struct FixedSignals {
     // (15)-(16): dq = qhat_dot - qd_d = kd Lambda int s(z) + Lambda s(z) + kd z.
     const std::int64_t k64 = fx::to_fixed64(kint, fv + kKiExtra);  // |kint| < 16: < 2^(fv + 24)
     const auto kq = static_cast<std::int32_t>((k64 + (std::int64_t{1} << (kKiExtra - 1))) >> kKiExtra);
-    const auto dq = static_cast<std::int32_t>(kq + ls + kd.apply_exact(zq));
+    const auto dq = static_cast<std::int32_t>(kq + ls + kd[i].apply_exact(zq));
     const std::int32_t qh = fx::to_fixed(qd_d, fv, 0x7FFFFFFF) + dq;
     // (13): r_hat = dq + Lambda s(e) + Lambda s(z); v = qd_o - qd_r = dq + Lambda s(e) - Lambda s(z).
     const auto a = static_cast<std::int32_t>(dq + lambda[i].apply_exact(es.value_q(eq)));
