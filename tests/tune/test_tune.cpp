@@ -249,7 +249,9 @@ TEST(Tune, KdTiedByDefaultAndSearchedPerJointWhenUntied) {
   for (const auto& v : tune::make_space(s, 0, one))
     if (v.family == "kd") {
       EXPECT_FALSE(v.tied) << v.name;
-      if (v.name == "kd[1]") EXPECT_EQ(v.hi, 60.0);
+      if (v.name == "kd[1]") {
+        EXPECT_EQ(v.hi, 60.0);
+      }
     }
 }
 
