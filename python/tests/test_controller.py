@@ -100,7 +100,8 @@ def test_kd_per_joint():
     c = snarc.Controller(2, 32, kd=[20, -1])
     with pytest.raises(ValueError, match="gain must be finite and positive"):
         c.configure()
-    s = snarc.load_scenario("builtin:paper_scara", ["timing.duration=1", "controllers[eq29].kd=[20, 35]"])
+    s = snarc.load_scenario("builtin:paper_scara", ["timing.duration=1", "timing.final_window=0.5",
+                                                    "controllers[eq29].kd=[20, 35]"])
     assert s.to_dict()["controllers"][0]["kd"] == [20, 35]
     c = snarc.Controller.from_scenario(s, "eq29")
     assert np.array_equal(c.params["kd"], [20, 35])
@@ -151,7 +152,7 @@ def test_bad_scalar_and_params():
         snarc.Controller(2, 32, lambda_=3)
     with pytest.raises(ValueError, match=r"Lambda: shape \(3,\), expected a number or \(2,\)"):
         snarc.Controller(2, 32, Lambda=[1, 2, 3])
-    with pytest.raises(TypeError, match="kd: expected a number"):
+    with pytest.raises(TypeError, match="kd: expected numbers"):
         snarc.Controller(2, 32, kd="fast")
     with pytest.raises(ValueError, match="error_sat.kind: found 'sigmoid'"):
         snarc.Controller(2, 32, error_sat={"kind": "sigmoid"})
