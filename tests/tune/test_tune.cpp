@@ -223,6 +223,14 @@ TEST(Tune, KdTiedByDefaultAndSearchedPerJointWhenUntied) {
     EXPECT_EQ(v->lo, 0.5) << "the family's default lower bound, not start x factor";
     EXPECT_EQ(v->hi, o.stability_margin / s.sample_period) << "the sampled-time rule's limit";
   }
+  // At k_d = 61 a factor on the start would round the upper bound (61 x (500 / 61) != 500) and a
+  // decade's widening would pass the sampled-time rule (610 > 500): neither happens.
+  for (const auto& v : tune::make_space(short_paper({"controllers[eq29].kd=61"}), 0, o))
+    if (v.family == "kd") {
+      EXPECT_TRUE(v.tied);
+      EXPECT_EQ(v.lo, 0.5) << v.name;
+      EXPECT_EQ(v.hi, o.stability_margin / s.sample_period) << v.name;
+    }
   tune::TuneOptions none = o;
   none.tie = std::vector<std::string>{};
   EXPECT_EQ(tune::coordinates(tune::make_space(s, 0, none)).size(), tune::coordinates(space).size() + 1);
