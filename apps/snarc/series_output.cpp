@@ -395,7 +395,12 @@ std::string reference_file_name(const SeriesOptions& o) {
 std::vector<ColumnFormat> series_column_formats(const sim::Scenario& s, const SeriesOptions& o) {
   // Column kinds: t, q, q_d, e, q_meas, q_hat, q_hat_dot, u_cmd, u_applied, w_norm, alpha, task.
   if (o.precision == SeriesOptions::Precision::Exact) return std::vector<ColumnFormat>(12, ColumnFormat{});
-  if (o.precision == SeriesOptions::Precision::Digits) return std::vector<ColumnFormat>(12, ColumnFormat{-1, o.digits});
+  // Digits: every value to D significant digits except t, the row key, kept at its sample grid.
+  if (o.precision == SeriesOptions::Precision::Digits) {
+    std::vector<ColumnFormat> f(12, ColumnFormat{-1, o.digits});
+    f[0] = ColumnFormat{exact_decimals(s.sample_period), 0};
+    return f;
+  }
   const int angle = decimals_for(10 * kAngleResolution);
   // Encoder angles are whole counts: a tenth of the finest count step, unless noise is added.
   double count = INFINITY;

@@ -162,6 +162,12 @@ TEST_F(Series, FormatsHoldTheSameRowsAndIndices) {
   const auto g = rows(dir / "digits" / "series_eq29.csv.gz");
   ASSERT_EQ(g.size(), 401u);
   EXPECT_LE(g[200][1].size(), 8u) << g[200][1];  // e.g. -0.12345
+  // 2 significant digits: the values are rounded, t (the row key) stays on its 1 ms grid.
+  compare(dir, "--series-precision 2", "digits2");
+  const auto g2 = rows(dir / "digits2" / "series_eq29.csv.gz");
+  ASSERT_EQ(g2.size(), 401u);
+  for (std::size_t r = 1; r < g2.size(); ++r) EXPECT_NEAR(std::stod(g2[r][0]), 0.001 * static_cast<double>(r - 1), 1e-12);
+  EXPECT_LE(g2[200][1].size(), 5u) << g2[200][1];  // e.g. -0.12
 }
 
 // The default precision keeps each column within its stated resolution (docs/outputs.md):
