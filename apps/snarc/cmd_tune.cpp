@@ -64,6 +64,9 @@ int run_tune(const TuneCli& c) {
   if (resuming && (!c.base.scenario.empty() || !c.base.model.empty() || !c.base.sets.empty()))
     bad("--resume " + c.resume + ": the scenario comes from " + c.resume +
         "/scenario.yaml; give no SCENARIO, --model or --set");
+  if (c.base.model.empty() && (!c.base.model_joints.empty() || !c.base.model_torque_limits.empty()))
+    bad(std::string(c.base.model_joints.empty() ? "--torque-limits" : "--joints") +
+        " needs --model FILE (a scenario file names its joints and limits in plant.joints)");
   const std::string out_dir = !c.base.out_dir.empty() ? c.base.out_dir : c.resume;
   if (out_dir.empty()) bad("-o DIR is required (where tuned.yaml, history.csv and the report go)");
   sim::Scenario s;
@@ -156,6 +159,11 @@ TuneCommand add_tune(CLI::App& app) {
   c.given = [s](const char* name) { return s->count(std::string("--") + name) > 0; };
   s->add_option("scenario", c.base.scenario, "Scenario YAML file (default: builtin:paper_scara)");
   s->add_option("--model", c.base.model, "Build the scenario from this MJCF/URDF model alone, as compare --model does");
+  s->add_option("--joints", c.base.model_joints, "With --model: the joints to drive, in order (the others stay passive)")
+      ->delimiter(',');
+  s->add_option("--torque-limits", c.base.model_torque_limits,
+                "With --model: torque limits of the driven joints (N m, N for slides), one per joint or one for all")
+      ->delimiter(',');
   s->add_option("-o,--out", c.base.out_dir, "Output folder: tuned.yaml, history.csv, tune.json, table.md, convergence.png, report.html");
   s->add_option("--set", c.base.sets, "Override a scenario value before validation (repeatable)")
       ->expected(1)

@@ -32,6 +32,7 @@ struct Options {
   bool json = false;                  ///< inspect --json
   std::string model;                  ///< run/compare/show --model FILE: scenario from the model alone
   std::vector<std::string> model_joints;  ///< --joints a,b,...: the model joints --model drives
+  std::vector<double> model_torque_limits;  ///< --torque-limits: per driven joint (or one for all), N m or N
   std::string resume_dir;             ///< montecarlo/sweep --resume DIR
   bool allow_divergence = false;      ///< montecarlo/sweep: failed runs exit 0, not 3
   bool vector_step = false;           ///< run/compare: vectorised controller step (sim::RunOptions)

@@ -54,6 +54,10 @@ int dispatch(int argc, char** argv) {
   run->add_option("--controller", o.controller, "Run only this controller");
   run->add_option("--model", o.model, "Build the scenario from this MJCF/URDF model alone (instead of a scenario file)");
   run->add_option("--joints", o.model_joints, "With --model: the joints to drive, in order (the others stay passive)")->delimiter(',');
+  run->add_option("--torque-limits", o.model_torque_limits,
+                  "With --model: torque limits of the driven joints (N m, N for slides), one per joint or one for all; "
+                  "they replace the model's")
+      ->delimiter(',');
   run->add_option("--max-output", o.max_output, "Refuse an -o output estimated above this many bytes (default 4e9)")
       ->check(CLI::PositiveNumber);
   add_series_options(run, o);
@@ -66,6 +70,10 @@ int dispatch(int argc, char** argv) {
   cmp->add_flag("--list", o.list, "List the built-in scenarios");
   cmp->add_option("--model", o.model, "Build the scenario from this MJCF/URDF model alone (instead of a scenario file)");
   cmp->add_option("--joints", o.model_joints, "With --model: the joints to drive, in order (the others stay passive)")->delimiter(',');
+  cmp->add_option("--torque-limits", o.model_torque_limits,
+                  "With --model: torque limits of the driven joints (N m, N for slides), one per joint or one for all; "
+                  "they replace the model's")
+      ->delimiter(',');
   cmp->add_option("--max-output", o.max_output, "As for run")->check(CLI::PositiveNumber);
   add_series_options(cmp, o);
   cmp->add_flag("--vector-step", o.vector_step, "As for run");
@@ -74,6 +82,10 @@ int dispatch(int argc, char** argv) {
   show->add_option("scenario", o.scenario, "Scenario YAML file (default: builtin:paper_scara)");
   show->add_option("--model", o.model, "Print the scenario snarc builds from this MJCF/URDF model");
   show->add_option("--joints", o.model_joints, "With --model: the joints to drive, in order (the others stay passive)")->delimiter(',');
+  show->add_option("--torque-limits", o.model_torque_limits,
+                  "With --model: torque limits of the driven joints (N m, N for slides), one per joint or one for all; "
+                  "they replace the model's")
+      ->delimiter(',');
   add_sets(show, o);
 
   auto* mc = app.add_subcommand("montecarlo",
@@ -150,6 +162,10 @@ int dispatch(int argc, char** argv) {
   }
   if (!o.model_joints.empty() && o.model.empty()) {
     std::cerr << "error: --joints needs --model FILE (a scenario file names its joints in plant.joints)\n";
+    return snarc::app::kBadInput;
+  }
+  if (!o.model_torque_limits.empty() && o.model.empty()) {
+    std::cerr << "error: --torque-limits needs --model FILE (a scenario file sets plant.joints[i].torque_limit)\n";
     return snarc::app::kBadInput;
   }
   // -o "" is a mistake, not "no files".

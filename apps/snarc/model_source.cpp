@@ -20,7 +20,7 @@ namespace {
 sim::Scenario build(const Options& o, std::string* text, bool refuse) {
   model::ModelPlan plan;
   try {
-    plan = model::plan_from_model(o.model, o.model_joints, !refuse);
+    plan = model::plan_from_model(o.model, o.model_joints, !refuse, o.model_torque_limits);
   } catch (const std::runtime_error& e) {
     throw io::ScenarioError(o.model, 0, 0, "", "", "", e.what());
   }

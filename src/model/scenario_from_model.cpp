@@ -239,7 +239,8 @@ void size_gains(ModelPlan& p) {
   for (std::size_t i = 0; i < n; ++i) p.joints[i].k1 = k1[i];
 }
 
-ModelPlan plan_from_model(const std::string& path, const std::vector<std::string>& only, bool placeholders) {
+ModelPlan plan_from_model(const std::string& path, const std::vector<std::string>& only, bool placeholders,
+                          const std::vector<double>& torque_limits) {
   ModelPlan p;
   p.path = std::filesystem::absolute(path).lexically_normal().string();
   const ImportedModel im = import_model(p.path);
@@ -268,11 +269,22 @@ ModelPlan plan_from_model(const std::string& path, const std::vector<std::string
       p.passive.push_back(ji.name.empty() ? "joint " + std::to_string(j + 1) : ji.name);
   }
   if (chosen.size() > kMaxJoints) chosen.resize(kMaxJoints);
+  // --torque-limits: one per driven joint or one for all, each finite and > 0.
+  if (!torque_limits.empty() && torque_limits.size() != 1 && torque_limits.size() != chosen.size())
+    throw std::invalid_argument("--torque-limits: found " + std::to_string(torque_limits.size()) +
+                                " values, allowed 1 (every joint) or " + std::to_string(chosen.size()) +
+                                " (one per driven joint, in --joints order)");
+  for (std::size_t i = 0; i < torque_limits.size(); ++i)
+    if (!std::isfinite(torque_limits[i]) || !(torque_limits[i] > 0))
+      throw std::invalid_argument("--torque-limits: value " + std::to_string(i + 1) + " is " + fmt(torque_limits[i]) +
+                                  ", allowed a finite limit > 0 (N m, N for slides)");
+  p.limits_from_option = !torque_limits.empty();
 
   std::vector<int> ids;
   std::vector<double> los, his;
   for (const std::size_t j : chosen) {
-    const JointInfo& ji = im.joints[j];
+    JointInfo ji = im.joints[j];
+    if (!torque_limits.empty()) ji.torque_limit = torque_limits[torque_limits.size() == 1 ? 0 : ids.size()];
     if (ji.name.empty()) throw std::runtime_error("snarc::model: '" + path + "': joint " + std::to_string(j + 1) +
                                                   " has no name; name it to drive it");
     if (!(ji.torque_limit > 0) && placeholders) {
@@ -331,6 +343,7 @@ std::string plan_yaml(const ModelPlan& p, double sigma_sup1) {
   std::ostringstream o;
   o << "# Scenario built by snarc from the model alone (docs/mujoco.md \"Scenario from a model\").\n"
     << "# Torque plant; limits, damping, home and inertia from the model; edit and run with snarc run FILE.\n"
+    << (p.limits_from_option ? "# Torque limits from --torque-limits (they replace the model's).\n" : "")
     << "name: " << std::filesystem::path(p.path).stem().string() << "_from_model\n"
     << "timing: {sample_period: 0.001, plant_step: " << fmt(p.timestep) << ", duration: " << fmt(3 * T)
     << ", final_window: " << fmt(T) << ", divergence_velocity: 50}\n"

@@ -113,6 +113,24 @@ TEST(ModelCli, RefusalsBeforeTheRun) {
   EXPECT_NE(shown.out.find("{mujoco_joint: wrist_3, torque_limit: .nan"), std::string::npos) << shown.out;
   EXPECT_NE(shown.out.find("# SET plant.joints[5].torque_limit (N m)"), std::string::npos) << shown.out;
   EXPECT_NE(shown.err.find("no torque limit in the model for plant.joints[5] (wrist_3)"), std::string::npos) << shown.err;
+  // --torque-limits supplies what the model lacks (one per driven joint, or one for all).
+  const auto given = run_cli("show --model torque_arm6.xml --torque-limits 150,150,150,28,28,28", kData);
+  EXPECT_EQ(given.code, 0) << given.err;
+  EXPECT_NE(given.out.find("{mujoco_joint: wrist_3, torque_limit: 28,"), std::string::npos) << given.out;
+  EXPECT_NE(given.out.find("# Torque limits from --torque-limits"), std::string::npos) << given.out;
+  EXPECT_EQ(given.err.find("no torque limit"), std::string::npos) << given.err;
+  const auto one = run_cli("show --model torque_arm6.xml --torque-limits 90", kData);
+  EXPECT_EQ(one.code, 0) << one.err;
+  EXPECT_NE(one.out.find("{mujoco_joint: shoulder_pan, torque_limit: 90,"), std::string::npos) << one.out;
+  for (const char* bad : {"--torque-limits 150,150", "--torque-limits 150,0,150,28,28,28", "--torque-limits 150,nan,1,1,1,1"}) {
+    const auto b = run_cli(std::string("compare --model torque_arm6.xml ") + bad, kData);
+    EXPECT_EQ(b.code, 2) << bad;
+    EXPECT_NE(b.err.find("--torque-limits: "), std::string::npos) << bad << ": " << b.err;
+    EXPECT_EQ(b.out, "") << bad;
+  }
+  EXPECT_EQ(run_cli("compare servo_arm7.yaml --torque-limits 10", kData).code, 2);
+  EXPECT_EQ(run_cli("tune servo_arm7.yaml --joints joint1 -o tune_needs_model", kData).code, 2);
+  EXPECT_FALSE(fs::exists(kData / "tune_needs_model"));
   const auto file = run_cli("run torque_arm6_nolimit.yaml", kData);
   EXPECT_EQ(file.code, 2);
   EXPECT_NE(file.err.find("set plant.joints[5].torque_limit"), std::string::npos) << file.err;

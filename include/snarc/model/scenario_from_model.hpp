@@ -41,6 +41,7 @@ struct ModelPlan {
   double kappa = 0;               ///< the same around the chosen centre
   std::string centre_note;        ///< why the centre left home ("" when it did not)
   std::vector<std::size_t> missing_limits;  ///< controlled joints without a torque limit (placeholders)
+  bool limits_from_option = false;  ///< torque limits given by --torque-limits, not read from the model
 };
 
 /// Builds the plan for the joints named in `only` (in that order; empty: every hinge/slide joint
@@ -50,8 +51,11 @@ struct ModelPlan {
 /// the scenario field that would give one).
 /// `placeholders` (show --model): a joint without a limit gets NaN (printed `.nan` with a comment
 /// naming plant.joints[i].torque_limit) instead of the error.
+/// `torque_limits` (--torque-limits): the driven joints' limits (N m, N for slides) in driven
+/// order, or one value for all; they replace the model's. Each must be finite and > 0, and the
+/// count 1 or the driven joint count (std::invalid_argument otherwise, naming the option).
 ModelPlan plan_from_model(const std::string& path, const std::vector<std::string>& only = {},
-                          bool placeholders = false);
+                          bool placeholders = false, const std::vector<double>& torque_limits = {});
 
 /// Recomputes tau_peak, t_peak and m_max of every joint for its centre, amp and omega
 /// (mj_inverse every T/2000 over the slowest period; other joints at home, at rest).
