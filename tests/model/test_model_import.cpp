@@ -133,22 +133,35 @@ TEST(ModelImport, UrdfWithPackageMeshesAndLimits) {
   EXPECT_NEAR(im.joints[0].damping, 0.5, 1e-12);
 }
 
+namespace {
+
+// The import error of data file `name` with `insert` written after the first `after` in it
+// (a temporary copy; "" if it loads). Fails the test when `after` is not in the file.
+std::string error_of_variant(const std::string& name, const std::string& after, const std::string& insert) {
+  std::ifstream in(data(name.c_str()));
+  std::string xml((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::size_t at = xml.find(after);
+  EXPECT_NE(at, std::string::npos) << after;
+  if (at == std::string::npos) return "";
+  xml.insert(at + after.size(), insert);
+  const fs::path copy = fs::temp_directory_path() / ("snarc_variant_" + name);
+  { std::ofstream(copy) << xml; }
+  const std::string e = error_of(copy.string());
+  fs::remove(copy);
+  return e;
+}
+
+}  // namespace
+
 TEST(ModelImport, MissingMeshesWithoutMovingMass) {
   const auto im = import_model(data("static_mesh_base.xml"));
   ASSERT_EQ(im.joints.size(), 2u);
   EXPECT_TRUE(has(im.notes, "skipped 3 asset file(s)")) << (im.notes.empty() ? "" : im.notes[0]);
   EXPECT_TRUE(has(im.notes, "1 of them in bodies welded to the world")) << (im.notes.empty() ? "" : im.notes[0]);
   // The same base, but given a joint: its mesh mass now moves, and the import refuses.
-  std::ifstream in(data("static_mesh_base.xml"));
-  std::string xml((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  const std::string base = "<body name=\"base\" childclass=\"arm\">";
-  ASSERT_NE(xml.find(base), std::string::npos);
-  xml.replace(xml.find(base), base.size(), base + "<joint name=\"j0\" axis=\"0 0 1\"/>");
-  const fs::path moved = fs::temp_directory_path() / "snarc_static_mesh_moved.xml";
-  { std::ofstream(moved) << xml; }
-  EXPECT_NE(error_of(moved.string()).find("body 'base' takes its inertia from mesh 'base'"), std::string::npos)
-      << error_of(moved.string());
-  fs::remove(moved);
+  const std::string e = error_of_variant("static_mesh_base.xml", "<body name=\"base\" childclass=\"arm\">",
+                                         "<joint name=\"j0\" axis=\"0 0 1\"/>");
+  EXPECT_NE(e.find("body 'base' takes its inertia from mesh 'base'"), std::string::npos) << e;
 }
 
 TEST(ModelImport, NewerDrawingOnlyMjcfIsDropped) {
@@ -158,15 +171,8 @@ TEST(ModelImport, NewerDrawingOnlyMjcfIsDropped) {
   EXPECT_TRUE(has(im.rewrites, "dropped <layer> (1x")) << im.xml;
   EXPECT_TRUE(has(im.rewrites, "dropped light intensity (1x")) << im.xml;
   // The same unknown attribute on a joint may change the dynamics: still an error.
-  std::ifstream in(data("newer_drawing.xml"));
-  std::string xml((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  const std::string joint = "<joint name=\"j\" axis=\"0 0 1\"";
-  ASSERT_NE(xml.find(joint), std::string::npos);
-  xml.replace(xml.find(joint), joint.size(), joint + " colorspace=\"sRGB\"");
-  const fs::path bad = fs::temp_directory_path() / "snarc_newer_joint.xml";
-  { std::ofstream(bad) << xml; }
-  EXPECT_NE(error_of(bad.string()).find("unrecognized attribute: 'colorspace'"), std::string::npos) << error_of(bad.string());
-  fs::remove(bad);
+  const std::string e = error_of_variant("newer_drawing.xml", "<joint name=\"j\" axis=\"0 0 1\"", " colorspace=\"sRGB\"");
+  EXPECT_NE(e.find("unrecognized attribute: 'colorspace'"), std::string::npos) << e;
 }
 
 TEST(ModelImport, ClearErrors) {
