@@ -120,6 +120,11 @@ std::string scenario_header(const sim::Scenario& s, const std::string& controlle
   if (!cs || cs->type != sim::ControllerType::Snarc)
     throw std::runtime_error("no snarc controller named '" + controller + "' in the scenario");
   const sim::SnarcSpec& spec = cs->snarc;
+  // The firmware's controller (core/fast) starts its observer integral at 0 only.
+  if (spec.observer_start != core::ObserverStart::IntegralZero)
+    throw std::runtime_error("controllers." + controller +
+                             ".observer_start: at_rest is not built into the firmware's controller (it starts the "
+                             "integral of (16) at 0); allowed integral_zero");
   std::string err;
   const sim::ReferenceFn<kN> ref(s.trajectory, s.plant.arm, err);
   if (!err.empty()) throw std::runtime_error(err);

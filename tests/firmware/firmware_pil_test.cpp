@@ -368,6 +368,18 @@ TEST(FirmwareParams, CheckedInHeaderMatchesScenario) {
          "firmware/src/generated/fw_scenario.hpp scenarios/paper_scara.yaml";
 }
 
+// A start the firmware's controller does not build in is refused, not silently replaced.
+TEST(FirmwareParams, RefusesAnObserverStartTheFirmwareLacks) {
+  const auto s = snarc::io::load_scenario(SNARC_SCENARIO_YAML, {"controllers[0].observer_start=at_rest"});
+  try {
+    (void)gen::scenario_header(s, s.controllers.at(0).name, "x.yaml");
+    FAIL() << "no exception";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("observer_start: at_rest is not built into the firmware"), std::string::npos)
+        << e.what();
+  }
+}
+
 // The firmware's parameters (float) are the host builder's (double) rounded to float.
 TEST(FirmwareParams, EqualHostBuilderInFloat) {
   const auto s = paper_scenario();
