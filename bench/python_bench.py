@@ -18,6 +18,7 @@ import time
 import numpy as np
 
 import snarc
+from numpy_step import NumpyStep  # bench/numpy_step.py (the script's folder is on sys.path)
 
 build = sys.argv[1] if len(sys.argv) > 1 else "build/release"
 REF = os.path.join(build, "python", "snarc_py_reference")
@@ -31,68 +32,6 @@ def controller():
     c = snarc.Controller(N, L, network={"centres": ((7 * k + 3 * j) % 11 - 5) / 5.0, "width": 0.7, "gain": 0.5})
     c.configure()
     return c
-
-
-class NumpyStep:
-    """Controller step (10)-(16) in NumPy, for the parameter kinds used here (linear_tanh
-    saturations, row-ball set, constant or exponential gamma_d), without the input checks."""
-
-    def __init__(self, p):
-        self.p = p
-        self.es = np.array([(s["M"], s["L"]) for s in p["error_sat"]]).T
-        self.cs = np.array([(s["M"], s["L"]) for s in p["control_sat"]]).T
-        net = p["network"]
-        self.C, self.gain, self.off = net["centres"], net["gain"], net["offset"]
-        self.inv_w2 = 1.0 / net["width"] ** 2
-        self.K1, self.Lam, self.kd, self.GW = p["K1"], p["Lambda"], p["kd"], p["Gamma_W"]
-        self.cap2, self.cap1 = np.sqrt(len(self.C)), float(len(self.C))
-        if p["sigma_sup"] > 0:
-            self.cap2 = min(self.cap2, p["sigma_sup"])
-        if p["sigma_sup1"] > 0:
-            self.cap1 = min(self.cap1, p["sigma_sup1"])
-        self.wbar = p["weight_set"]["bound"]
-
-    @staticmethod
-    def sat(x, ml):
-        m, l_ = ml
-        w = m - l_
-        return np.where(x > l_, l_ + w * np.tanh((x - l_) / w), np.where(x < -l_, -l_ + w * np.tanh((x + l_) / w), x))
-
-    def reset(self, q0):
-        self.q_hat = q0.copy()
-        self.integral = np.zeros_like(q0)
-        self.W = np.zeros((N, len(self.C)))
-        self.alpha = self.p["alpha0"]
-
-    def step(self, t, ts, q, q_d, qd_d, qdd_d):
-        p = self.p
-        z = q - self.q_hat
-        s_z = self.sat(z, self.es)
-        qhd = qd_d + self.kd * self.Lam * self.integral + self.Lam * s_z + self.kd * z      # (15)-(16)
-        e = q - q_d
-        s_e = self.sat(e, self.es)
-        r_hat = qhd - qd_d + self.Lam * s_e + self.Lam * s_z                               # (13)
-        v = qhd - self.Lam * s_z - qd_d + self.Lam * s_e
-        u_fb = -self.sat(self.K1 @ v, self.cs)
-        xs = (np.concatenate([q_d, qd_d, qdd_d]) - self.off) * self.gain
-        sigma = np.exp(-((xs - self.C) ** 2).sum(axis=1) * self.inv_w2)                    # (3)
-        sn, s1 = np.sqrt(sigma @ sigma), sigma.sum()
-        if sn > self.cap2 or s1 > self.cap1:
-            c = min(self.cap2 / sn if sn > self.cap2 else 1.0, self.cap1 / s1 if s1 > self.cap1 else 1.0)
-            sigma = sigma * c * (1 - 4 * np.finfo(float).eps)
-        u_nn = -self.W @ sigma
-        g = p["gamma_d"]
-        gd = g["gamma0"] if g["tau"] <= 0 else g["gamma_inf"] + (g["gamma0"] - g["gamma_inf"]) * np.exp(-max(t, 0) / g["tau"])
-        u_rb = -self.alpha * np.tanh(p["nu"] * self.alpha * r_hat / gd)
-        u = np.clip(u_fb + u_nn + u_rb, -p["output_limit"], p["output_limit"])              # (10)
-        self.W += ts * (self.GW * r_hat)[:, None] * sigma[None, :]                         # (11)
-        norms = np.sqrt((self.W ** 2).sum(axis=1))
-        over = norms > self.wbar
-        self.W[over] *= (self.wbar[over] / norms[over])[:, None]
-        self.alpha = min(max(self.alpha + ts * p["gamma_alpha"] * np.sqrt(r_hat @ r_hat), 0.0), p["alpha_bar"])  # (12)
-        self.q_hat = self.q_hat + ts * qhd
-        self.integral = self.integral + ts * s_z
-        return u
 
 
 def inputs(k):
