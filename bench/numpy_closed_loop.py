@@ -7,7 +7,9 @@ quantisation, the reference (infinity path, analytic IK), the controller step (1
 (bench/numpy_step.py), output limit and 13-bit PWM, and the analytic SCARA (src/plant/arm2.cpp,
 analytic_plant2.cpp: viscous damping, smooth tanh friction, geared DC motors with Lm = 0
 quasi-static current, voltage clamp) by fixed-step RK4 at plant_step with the voltage held
-over each sample. Plant and controller numbers come from the scenario (snarc.load_scenario,
+over each sample (the scenario run with timing.integrator=rk4 and plant_step 1e-4 s, the
+scenario files' integration before dopri5 became their default; snarc's own default is timed
+beside it). Plant and controller numbers come from the scenario (snarc.load_scenario,
 Controller.from_scenario: the network centres, widths, scaling and sups are designed by snarc
 and are not timed). Timed: the reference for every sample (vectorised) and the whole loop.
 1. Same loop: with PWM off and the encoder at 2^40 counts/rev (resolution 5.7e-12 rad) in both,
@@ -28,6 +30,9 @@ import time
 import numpy as np
 
 import snarc
+
+# The integration the NumPy loop transcribes (fixed-step RK4 at 1e-4 s), for both loops.
+RK4 = ("timing.integrator=rk4", "timing.plant_step=0.0001")
 from numpy_step import NumpyStep  # bench/numpy_step.py (the script's folder is on sys.path)
 
 TWO_PI = 6.283185307179586476925286766559
@@ -66,6 +71,8 @@ class NumpyPlant:
         self.vs = np.array([x["v_stribeck"] for x in fr])
         self.v_eps = np.array([x["v_eps"] for x in fr])
         self.stribeck = bool(np.any(self.vs > 0))
+        if sd["timing"].get("integrator", "rk4") != "rk4":
+            raise ValueError("timing.integrator: the NumPy loop transcribes fixed-step RK4; run with timing.integrator=rk4")
         self.h_int = float(sd["timing"]["plant_step"])
 
     def deriv(self, x, u):
@@ -130,7 +137,7 @@ class Setup:
     """What the loop needs from the scenario, prepared before timing."""
 
     def __init__(self, overrides=()):
-        self.scenario = snarc.load_scenario("builtin:paper_scara", [f"timing.duration={DURATION:g}", *overrides])
+        self.scenario = snarc.load_scenario("builtin:paper_scara", [f"timing.duration={DURATION:g}", *RK4, *overrides])
         self.sd = self.scenario.to_dict()
         spec = next(c for c in self.sd["controllers"] if c["name"] == "eq29")
         self.params = snarc.Controller.from_scenario(self.scenario, "eq29").params
@@ -201,11 +208,11 @@ def agreement(st, label):
     return wall
 
 
-def cli_times(cli):
+def cli_times(cli, extra=()):
     """user + sys and wall (s) of one `snarc run` (no -o): the child's rusage, as /usr/bin/time
     reads it, but at its microsecond resolution (/usr/bin/time prints 10 ms, truncated)."""
     r0, w0 = resource.getrusage(resource.RUSAGE_CHILDREN), time.perf_counter()
-    subprocess.run([cli, "run", "builtin:paper_scara", "--controller", "eq29", "--set", f"timing.duration={DURATION:g}"],
+    subprocess.run([cli, "run", "builtin:paper_scara", "--controller", "eq29", "--set", f"timing.duration={DURATION:g}", *extra],
                    stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, check=True)
     wall, r1 = time.perf_counter() - w0, resource.getrusage(resource.RUSAGE_CHILDREN)
     return r1.ru_utime - r0.ru_utime + r1.ru_stime - r0.ru_stime, wall
@@ -224,6 +231,9 @@ def main():
     # Slow NumPy loop: time 2 s of simulated time and scale by 10 (stated in the table).
     sim_t = DURATION if smooth_wall <= 120 else DURATION / 10
     np_wall, np_cpu, py_wall, py_cpu, cli_cpu, cli_wall, shares = [], [], [], [], [], [], []
+    dflt = snarc.load_scenario("builtin:paper_scara", [f"timing.duration={DURATION:g}"])
+    dpy_wall, dpy_cpu, dcli_cpu, dcli_wall = [], [], [], []
+    rk4_cli = [a for o in RK4 for a in ("--set", o)]
     for _ in range(repeats):
         w0, c0 = time.perf_counter(), time.process_time()
         split = numpy_loop(shipped, sim_t)[-1]
@@ -236,16 +246,26 @@ def main():
         py_wall.append(time.perf_counter() - w0)
         py_cpu.append(time.process_time() - c0)
         assert r["eq29"].completed
-        c, w = cli_times(cli)
+        c, w = cli_times(cli, rk4_cli)
         cli_cpu.append(c)
         cli_wall.append(w)
+        w0, c0 = time.perf_counter(), time.process_time()
+        r = snarc.simulate(dflt, "eq29", record_series=False)
+        dpy_wall.append(time.perf_counter() - w0)
+        dpy_cpu.append(time.process_time() - c0)
+        assert r["eq29"].completed
+        c, w = cli_times(cli)
+        dcli_cpu.append(c)
+        dcli_wall.append(w)
     m = statistics.median
     note = "" if sim_t == DURATION else f" ({sim_t:g} s timed, x{DURATION / sim_t:g})"
     print(f"\n| shipped scenario, eq29, 20 s simulated, {repeats} alternating runs | CPU median | x real time (CPU) | wall median | x real time (wall) | NumPy CPU / this CPU |")
     print("|---|---:|---:|---:|---:|---:|")
     for name, cpu, wall in ((f"NumPy loop{note}", np_cpu, np_wall),
                             ('snarc.simulate(scenario, "eq29", record_series=False)', py_cpu, py_wall),
-                            ("snarc run builtin:paper_scara --controller eq29 --set timing.duration=20 (no -o; user+sys)", cli_cpu, cli_wall)):
+                            ("snarc run builtin:paper_scara --controller eq29 --set timing.duration=20 (no -o; user+sys)", cli_cpu, cli_wall),
+                            ("snarc.simulate, the scenario's default integration (dopri5)", dpy_cpu, dpy_wall),
+                            ("snarc run as above, default integration (dopri5)", dcli_cpu, dcli_wall)):
         print(f"| {name} | {m(cpu):.3f} s | {DURATION / m(cpu):.1f} | {m(wall):.3f} s | {DURATION / m(wall):.1f} | {m(np_cpu) / m(cpu):.0f} |")
     print(f"\nall runs (s): numpy cpu {np.round(np_cpu, 3).tolist()} wall {np.round(np_wall, 3).tolist()}; "
           f"simulate cpu {np.round(py_cpu, 3).tolist()} wall {np.round(py_wall, 3).tolist()}; "

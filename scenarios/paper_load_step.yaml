@@ -10,7 +10,9 @@ seed: 1                     # assumption: any fixed seed (sensor noise and distu
 
 timing:
   sample_period: 0.001      # assumption: the paper gives no rate; 1 kHz is typical for an Arduino Due loop
-  plant_step: 0.0001        # assumption: RK4 step, 10 per sample (docs/plant-model.md)
+  integrator: dopri5        # error-controlled Dormand-Prince 5(4) (docs/plant-model.md "Integration")
+  tolerance: 1.0e-10        # its local error tolerance: every index within 1e-6 of a 1e-5 s RK4 run (docs/performance.md)
+  plant_step: 0.001         # its largest step: one sample
   duration: 20              # the step at 10 s, then 10 s of recovery
   final_window: 6.283       # the last period of the path (13.7 s to 20 s, after the step)
   settle_time: 10           # e_M after settle_time = the peak error after the step

@@ -8,7 +8,9 @@ seed: 1                     # assumption: any fixed seed (sensor noise and distu
 
 timing:
   sample_period: 0.001      # assumption: the paper gives no rate; 1 kHz is typical for an Arduino Due loop
-  plant_step: 0.0001        # assumption: RK4 step, 10 per sample (docs/plant-model.md)
+  integrator: dopri5        # error-controlled Dormand-Prince 5(4) (docs/plant-model.md "Integration")
+  tolerance: 1.0e-10        # its local error tolerance: every index within 1e-6 of a 1e-5 s RK4 run (docs/performance.md)
+  plant_step: 0.001         # its largest step: one sample
   duration: 60              # assumption: the paper gives no run length; ~10 periods of the path
   final_window: 6.283       # assumption: T_L is not given; one period of the path (2 pi / omega)
   divergence_velocity: 100  # assumption: stop a run whose joint speed exceeds 100 rad/s

@@ -11,6 +11,8 @@
 #
 #   scripts/integration-accuracy.sh [SCENARIO] [DURATION] [STEPS] [REF]
 #   defaults: builtin:paper_scara 20 "2e-5 5e-5 1e-4 2e-4 5e-4 1e-3" 1e-5
+# A step H is an RK4 plant_step, or dopri5:TOL[:HMAX] for the error-controlled integrator at
+# tolerance TOL with steps of at most HMAX (default 1e-3 s, one sample). The reference is RK4.
 # Environment: SNARC (binary, default build/release/bin/snarc), JOINTS (joint count, default 2).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -32,8 +34,13 @@ for ((j = 0; j < joints; ++j)); do smooth+=(--set "plant.joints[$j].encoder.coun
 run() {
   local tag=$1 h=$2
   shift 2
+  local integ=(--set timing.integrator=rk4 --set timing.plant_step="$h")
+  if [[ $h == dopri5:* ]]; then
+    IFS=: read -r _ tol hmax <<< "$h"
+    integ=(--set timing.integrator=dopri5 --set timing.tolerance="$tol" --set timing.plant_step="${hmax:-1e-3}")
+  fi
   PATH="$work/nobin" /usr/bin/time -f "%U %S" -o "$work/$tag.time" "$SNARC" compare "$scenario" "${common[@]}" "$@" \
-    --set timing.plant_step="$h" --series none -o "$work/$tag" > /dev/null 2> "$work/$tag.err" ||
+    "${integ[@]}" --series none -o "$work/$tag" > /dev/null 2> "$work/$tag.err" ||
     { echo "integration-accuracy: $tag failed:" >&2; cat "$work/$tag.err" >&2; exit 1; }
   awk '{print $1 + $2}' "$work/$tag.time" > "$work/$tag.cpu"
 }

@@ -28,6 +28,7 @@ constexpr double kPlantStep = SNARC_FW_PLANT_STEP;
 
 pl::AnalyticPlant2Params plant_params() {
   pl::AnalyticPlant2Params p = scenario::plant_params();
+  p.integrator = pl::Integrator::Rk4;  // fixed-step RK4 in the image, whatever the host's integrator
   p.h_int = kPlantStep;
   return p;
 }

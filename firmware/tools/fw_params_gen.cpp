@@ -188,6 +188,9 @@ std::string scenario_header(const sim::Scenario& s, const std::string& controlle
   o << "// the plant (h_int is the host's; the image sets its own)\n";
   o << "inline ::snarc::plant::AnalyticPlant2Params plant_params() {\n  ::snarc::plant::AnalyticPlant2Params p{};\n";
   o << "  p.arm = ::snarc::plant::ArmKind::Scara2;\n  p.motors_enabled = true;\n  p.h_int = " << num(s.plant.h_int) << ";\n";
+  o << "  p.integrator = ::snarc::plant::Integrator::"
+    << (s.plant.integrator == plant::Integrator::Dopri5 ? "Dopri5" : "Rk4") << ";\n  p.tolerance = " << num(s.plant.tolerance)
+    << ";\n";
   o << "  p.arm_params.l1 = " << num(a.l1) << "; p.arm_params.l2 = " << num(a.l2) << ";\n";
   o << "  p.arm_params.m1 = " << num(a.m1) << "; p.arm_params.m2 = " << num(a.m2) << ";\n";
   o << "  p.arm_params.lc1 = " << num(a.lc1) << "; p.arm_params.lc2 = " << num(a.lc2) << ";\n";

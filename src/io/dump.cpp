@@ -195,6 +195,12 @@ std::string dump_scenario(const sim::Scenario& s) {
     << "\n  divergence_velocity: " << num(s.divergence_velocity) << "\n  max_work: " << num(s.max_work) << "\n";
   // Only a settle_time inside the run can be given (the default may lie beyond a short run).
   if (s.settle_time < s.duration) o << "  settle_time: " << num(s.settle_time) << "\n";
+  // The integrator of an analytic arm (a mujoco plant has MuJoCo's own at plant_step).
+  if (s.plant.kind != sim::PlantKind::Mujoco) {
+    const bool dp = s.plant.integrator == plant::Integrator::Dopri5;
+    o << "  integrator: " << (dp ? "dopri5" : "rk4") << "\n";
+    if (dp) o << "  tolerance: " << num(s.plant.tolerance) << "\n";
+  }
   // plant
   const bool mujoco = s.plant.kind == sim::PlantKind::Mujoco;
   const auto& a = s.plant.arm;

@@ -65,6 +65,7 @@ sim::Scenario read_tree(YAML::Node root, Context ctx, const std::vector<std::str
   m.uint64("seed", s.seed);
   detail::read_timing(section(m, ctx, "timing"), s);
   detail::read_plant(section(m, ctx, "plant"), s);
+  detail::resolve_integration(section(m, ctx, "timing"), s);
   detail::read_trajectory(section(m, ctx, "trajectory"), s);
   detail::read_initial(section(m, ctx, "initial"), s);
   detail::read_uncertainty(section(m, ctx, "uncertainty"), s);

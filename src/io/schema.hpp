@@ -11,6 +11,11 @@ namespace snarc::io::detail {
 
 /// timing: sample_period, plant_step, duration, final_window, divergence_velocity.
 void read_timing(const Value& v, sim::Scenario& s);
+/// timing.integrator, tolerance and the plant step's default and divisibility (after read_plant:
+/// the defaults depend on the plant kind).
+void resolve_integration(const Value& v, sim::Scenario& s);
+/// The RK4 plant step when timing.integrator is rk4 (or the plant mujoco) and no plant_step is given, s.
+inline constexpr double kRk4DefaultStep = 1e-4;
 /// plant: kind, arm, model, motors_enabled, pwm_bits, joint_defaults, joints. Sets N.
 void read_plant(const Value& v, sim::Scenario& s);
 /// MuJoCo plants: joint limits not given in the scenario, from the model file (schema_model_limits.cpp).

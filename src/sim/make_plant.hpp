@@ -70,6 +70,8 @@ std::unique_ptr<plant::Plant<N>> make_plant(const Scenario& s, std::string& err)
     p.arm_params = ps.arm;
     p.motors_enabled = ps.motors_enabled;
     p.h_int = ps.h_int;
+    p.integrator = ps.integrator;
+    p.tolerance = ps.tolerance;
     for (std::size_t i = 0; i < 2; ++i) {
       const JointSpec& j = ps.joints[i];
       p.D[i] = std::isnan(j.damping) ? 0.0 : j.damping;  // not given: no link damping

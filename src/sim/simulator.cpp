@@ -35,6 +35,9 @@ std::string check_common(const Scenario& s) {
   if (s.pwm_bits < 0 || s.pwm_bits > 16) return "plant.pwm_bits: must be 0 (off) or 1..16";
   // Uncertainty that a mujoco plant cannot apply is an error, not a silent no-op.
   if (s.plant.kind == PlantKind::Mujoco) {
+    if (s.plant.integrator != plant::Integrator::Rk4)
+      return "timing.integrator: dopri5 applies to the analytic arms only (a mujoco plant steps with MuJoCo's "
+             "integrator at plant_step)";
     if (s.uncertainty.mass > 0)
       return "uncertainty.mass: applies to the analytic arms only (a mujoco plant's masses are the model file's)";
     for (std::size_t i = 0; i < s.plant.joints.size(); ++i)

@@ -46,6 +46,26 @@ TEST(Loader, PaperScenarioRoundTrip) {
   const sim::Scenario b = load_scenario_text(d1, "dump.yaml");
   const std::string d2 = dump_scenario(b);
   EXPECT_EQ(d1, d2);
+  EXPECT_EQ(b.plant.integrator, a.plant.integrator);
+  EXPECT_EQ(b.plant.tolerance, a.plant.tolerance);
+}
+
+// The shipped integration of the paper scenario is the one tests/sim/test_integration_accuracy.cpp
+// bounds; asking for rk4 without a step gives 1e-4 s; a mujoco plant keeps MuJoCo's stepping.
+TEST(Loader, IntegrationDefaults) {
+  const sim::Scenario a = load_scenario(kPaper);
+  EXPECT_EQ(a.plant.integrator, snarc::plant::Integrator::Dopri5);
+  EXPECT_EQ(a.plant.tolerance, 1e-10);
+  EXPECT_EQ(a.plant.h_int, 1e-3);
+  const sim::Scenario r = load_scenario_text("timing: {integrator: rk4}\ncontrollers:\n  - name: c\n", "rk4.yaml");
+  EXPECT_EQ(r.plant.integrator, snarc::plant::Integrator::Rk4);
+  EXPECT_EQ(r.plant.h_int, 1e-4);
+  const std::string d = dump_scenario(r);
+  EXPECT_NE(d.find("integrator: rk4"), std::string::npos);
+  EXPECT_EQ(d.find("tolerance:"), std::string::npos);
+  const sim::Scenario u = load_scenario(std::string(SNARC_IO_SOURCE_DIR) + "/scenarios/ur5e6.yaml");
+  EXPECT_EQ(u.plant.integrator, snarc::plant::Integrator::Rk4);
+  EXPECT_EQ(dump_scenario(u).find("integrator:"), std::string::npos);
 }
 
 // Randomly perturbed scenarios (through --set) round-trip exactly, numbers included.
@@ -84,7 +104,10 @@ TEST(Loader, DefaultsFilled) {
   EXPECT_EQ(s.duration, def.duration);
   EXPECT_EQ(s.final_window, def.final_window);
   EXPECT_EQ(s.pwm_bits, def.pwm_bits);
-  EXPECT_EQ(s.plant.h_int, def.plant.h_int);
+  // The analytic arm's integration default: dopri5 with steps up to one sample.
+  EXPECT_EQ(s.plant.integrator, snarc::plant::Integrator::Dopri5);
+  EXPECT_EQ(s.plant.tolerance, def.plant.tolerance);
+  EXPECT_EQ(s.plant.h_int, s.sample_period);
   ASSERT_EQ(s.joints(), 2u);
   const sim::JointSpec j{};
   EXPECT_TRUE(std::isnan(s.plant.joints[1].damping) && std::isnan(j.damping));  // not given

@@ -20,7 +20,7 @@ inline constexpr const char* kController = "eq29";
 
 // timing (s)
 inline constexpr double kSamplePeriod = 0.001;
-inline constexpr double kHostPlantStep = 0.0001;  // the image may use a longer one
+inline constexpr double kHostPlantStep = 0.001;  // the image may use a longer one
 inline constexpr double kDuration = 60.0;
 inline constexpr double kFinalWindow = 6.2830000000000004;
 
@@ -55,7 +55,9 @@ inline ::snarc::plant::AnalyticPlant2Params plant_params() {
   ::snarc::plant::AnalyticPlant2Params p{};
   p.arm = ::snarc::plant::ArmKind::Scara2;
   p.motors_enabled = true;
-  p.h_int = 0.0001;
+  p.h_int = 0.001;
+  p.integrator = ::snarc::plant::Integrator::Dopri5;
+  p.tolerance = 1e-10;
   p.arm_params.l1 = 0.5; p.arm_params.l2 = 0.45000000000000001;
   p.arm_params.m1 = 6.0; p.arm_params.m2 = 4.0;
   p.arm_params.lc1 = 0.25; p.arm_params.lc2 = 0.20000000000000001;

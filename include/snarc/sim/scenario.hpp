@@ -15,6 +15,7 @@
 #include "snarc/plant/disturbance.hpp"
 #include "snarc/plant/encoder.hpp"
 #include "snarc/plant/friction.hpp"
+#include "snarc/plant/integrator.hpp"
 #include "snarc/sim/trajectory.hpp"
 #include "snarc/sim/trajectory_joint.hpp"
 #include "snarc/sim/tune_spec.hpp"
@@ -48,7 +49,12 @@ struct PlantSpec {
   std::string model;              ///< MJCF/URDF path (mujoco), resolved against the scenario file
   std::vector<JointSpec> joints;  ///< N = joints.size()
   bool motors_enabled = true;     ///< false: the command is a joint torque (N m)
-  double h_int = 1e-4;            ///< plant integration step, s; must divide the sample period
+  /// Plant step, s, dividing the sample period: RK4's or MuJoCo's step, dopri5's largest. These
+  /// three are the C++ defaults; a scenario file without them gets dopri5 on the analytic arms
+  /// (io::detail::resolve_integration, docs/scenarios.md).
+  double h_int = 1e-4;
+  plant::Integrator integrator = plant::Integrator::Rk4;  ///< analytic plants; mujoco: must be Rk4
+  double tolerance = 1e-10;       ///< dopri5 local error tolerance (AnalyticPlant2Params)
 };
 
 enum class TrajectoryKind { Infinity, JointSinusoid, Waypoints, Csv };
