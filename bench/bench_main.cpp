@@ -100,7 +100,7 @@ void bm_plant_mujoco(benchmark::State& state, const char* model, mujoco::Steppin
 #endif
 
 // Closed loop: one whole simulate() call (construction included) per iteration. `h_int` > 0
-// replaces the plant step; `duration` > 0 shortens the run (2 samples: construction only).
+// replaces the scenario's integration (dopri5) by fixed-step RK4 at that step; `duration` > 0 shortens the run (2 samples: construction only).
 // `warm`: the construction cache (sim/network_cache.hpp) keeps the network design between
 // iterations, as between the check and the run, or between Monte Carlo draws; otherwise it is
 // cleared before each iteration (a cold design every run). `vector`: the vectorised step.
@@ -108,7 +108,10 @@ void bm_closed_loop(benchmark::State& state, bool mujoco, double h_int, double d
                     bool vector) {
   std::string source;
   sim::Scenario sc = bench::paper_scenario(mujoco, &source);
-  if (h_int > 0) sc.plant.h_int = h_int;
+  if (h_int > 0) {
+    sc.plant.integrator = plant::Integrator::Rk4;
+    sc.plant.h_int = h_int;
+  }
   if (duration > 0) {
     sc.duration = duration;
     sc.final_window = duration / 2;
@@ -192,8 +195,11 @@ int main(int argc, char** argv) {
 #ifdef SNARC_BENCH_HAS_MUJOCO
   benchmark::RegisterBenchmark("closed_loop_20s/mujoco", bm_closed_loop, true, 0.0, 0.0, false, false)->Unit(benchmark::kMillisecond);
 #endif
-  // For the analysis: one RK4 step per 1 ms sample instead of ten, and construction alone.
-  benchmark::RegisterBenchmark("closed_loop_20s/analytic_h1e-3", bm_closed_loop, false, 1e-3, 0.0, false, false)
+  // For the analysis: RK4 at 1e-4 s (the scenario files' integration before dopri5) and at one
+  // step per 1 ms sample, and construction alone.
+  benchmark::RegisterBenchmark("closed_loop_20s/analytic_rk4_h1e-4", bm_closed_loop, false, 1e-4, 0.0, false, false)
+      ->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("closed_loop_20s/analytic_rk4_h1e-3", bm_closed_loop, false, 1e-3, 0.0, false, false)
       ->Unit(benchmark::kMillisecond);
   benchmark::RegisterBenchmark("closed_loop_setup/analytic", bm_closed_loop, false, 0.0, 2e-3, false, false)
       ->Unit(benchmark::kMillisecond);
@@ -203,7 +209,10 @@ int main(int argc, char** argv) {
       ->Unit(benchmark::kMillisecond);
   benchmark::RegisterBenchmark("closed_loop_20s/analytic_warm_vector", bm_closed_loop, false, 0.0, 0.0, true, true)
       ->Unit(benchmark::kMillisecond);
-  benchmark::RegisterBenchmark("closed_loop_20s/analytic_h1e-3_warm_vector", bm_closed_loop, false, 1e-3, 0.0, true,
+  benchmark::RegisterBenchmark("closed_loop_20s/analytic_rk4_h1e-4_warm_vector", bm_closed_loop, false, 1e-4, 0.0, true,
+                               true)
+      ->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("closed_loop_20s/analytic_rk4_h1e-3_warm_vector", bm_closed_loop, false, 1e-3, 0.0, true,
                                true)
       ->Unit(benchmark::kMillisecond);
   benchmark::RegisterBenchmark("closed_loop_setup/analytic_warm", bm_closed_loop, false, 0.0, 2e-3, true, false)

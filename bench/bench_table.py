@@ -102,7 +102,7 @@ def main():
                          "< 1", "met" if r_cpu < 1 else "MISSED"))
         ratio(f"controller {ty} N=6 l=64 / mj_step 6-DOF (MjStep RK4)", f"controller_step/{ty}/N6/L64",
               "plant_step/mujoco6_mjstep_rk4", "< 1", lambda r: r < 1)
-    for plant, goal in (("analytic", 1000.0), ("mujoco", None), ("analytic_h1e-3", None)):
+    for plant, goal in (("analytic", 1000.0), ("mujoco", None), ("analytic_rk4_h1e-4", None), ("analytic_rk4_h1e-3", None)):
         t = get(f"closed_loop_20s/{plant}")
         if t is None:
             continue
