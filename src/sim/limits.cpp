@@ -111,7 +111,10 @@ std::string check_limits(const Scenario& s) {
          "a shorter duration or fewer controllers";
     return o.str();
   }
-  // Stiffness: the motor's electrical pole R / Lm against the RK4 step.
+  // Stiffness: the motor's electrical pole R / Lm against the RK4 step (for dopri5 against its
+  // largest step, so that its step control is driven by accuracy, not by stability).
+  const char* const needs = s.plant.integrator == plant::Integrator::Dopri5 ? "dopri5 needs a largest step plant_step <= "
+                                                                             : "RK4 needs plant_step <= ";
   if (s.plant.motors_enabled) {
     for (std::size_t i = 0; i < s.plant.joints.size(); ++i) {
       const auto& m = s.plant.joints[i].motor;
@@ -119,7 +122,7 @@ std::string check_limits(const Scenario& s) {
       const double lambda = m.R / m.Lm;
       if (lambda * s.plant.h_int > kRk4StableLambdaH) {
         o << "plant.joints[" << i << "].motor.Lm: the motor's electrical pole R / Lm = " << lambda
-          << " 1/s is too fast for timing.plant_step " << s.plant.h_int << " s (RK4 needs plant_step <= "
+          << " 1/s is too fast for timing.plant_step " << s.plant.h_int << " s ("  << needs
           << kRk4StableLambdaH << " Lm / R = " << kRk4StableLambdaH / lambda
           << " s); use a plant_step that small (it must divide sample_period), or Lm: 0 for the quasi-static current";
         return o.str();
@@ -137,7 +140,7 @@ std::string check_limits(const Scenario& s) {
         << " 1/s (";
       if (part == "friction.stick_relax_time") o << "1 / stick_relax_time";
       else o << "velocity slope " << slope << " N m s/rad of damping, smooth friction g(0) / v_eps and motor back-EMF over the smallest inertia " << inertia << " kg m^2";
-      o << "), too fast for timing.plant_step " << s.plant.h_int << " s (RK4 needs plant_step <= " << kRk4StableLambdaH / lambda
+      o << "), too fast for timing.plant_step " << s.plant.h_int << " s ("  << needs << kRk4StableLambdaH / lambda
         << " s); use a plant_step that small (it must divide sample_period), or a wider friction.v_eps";
       return o.str();
     }

@@ -26,6 +26,10 @@ TEST(Limits, SteepSmoothFrictionIsRefusedNamingTheStepThatWorks) {
   const std::string e = check_limits(s);
   EXPECT_NE(e.find("plant.joints[1].friction.v_eps"), std::string::npos) << e;
   EXPECT_NE(e.find("RK4 needs plant_step <="), std::string::npos) << e;
+  // With dopri5 the same limit applies to its largest step, and the message says so.
+  auto d = s;
+  d.plant.integrator = snarc::plant::Integrator::Dopri5;
+  EXPECT_NE(check_limits(d).find("dopri5 needs a largest step plant_step <="), std::string::npos) << check_limits(d);
   // The stated step passes (and the check scales with the step: 10x wider v_eps, 10x coarser step).
   const double h = std::stod(e.substr(e.find("plant_step <= ") + 14));
   ASSERT_GT(h, 0);
