@@ -118,10 +118,14 @@ w = float(sys.argv[1]); e = math.floor(math.log10(w)) - 2
 print(f'{math.floor(w / 10**e + 1e-9) * 10**e:.{max(0, -e)}f}')" "$1"; }
 
 # snarc run with an empty PATH (no figures); keeps stdout/stderr in the run folder.
+# eq29_no_network (base: eq29, 22.4 V feedback) inherits each variant's network and weight set:
+# with a wide network its certificate exceeds u_max, and the balls take one w_bar, not its
+# per-joint list. The study runs eq29 only: that check is waived and its w_bar given as one number.
 snarc_run() {  # dir controller args...
   local dir="$1" ctl="$2"; shift 2
   local rc=0
-  env PATH="$tmp/nogp" "$SNARC" run "$SCEN" --controller "$ctl" -o "$dir" --series-format csv --series-precision exact "$@" >"$dir.stdout" 2>"$dir.stderr" || rc=$?
+  env PATH="$tmp/nogp" "$SNARC" run "$SCEN" --controller "$ctl" -o "$dir" --series-format csv --series-precision exact \
+    --set "controllers[eq29_no_network].allow_uncertified=true" --set "controllers[eq29_no_network].projection.w_bar=0.01" "$@" >"$dir.stdout" 2>"$dir.stderr" || rc=$?
   if [[ $rc -ne 0 && $rc -ne 3 ]]; then
     echo "network-study: snarc failed (exit $rc) for: $*" >&2
     cat "$dir.stderr" >&2
