@@ -145,7 +145,7 @@ TEST(SaturationStudy, BadStudyFilesExit2WithFileLineAndField) {
 // scenarios/paper_load_step.yaml: with the shipped gamma_d the robust term of (10) stays below
 // 1e-4 V; with gamma_d, gamma_alpha from the stated rule it works (> 0.1 V rms) and the peak
 // error after the 3 N m step at 10 s drops by more than a fifth on both joints (measured over
-// 20 s: 8.73 / 7.38 -> 5.85 / 4.04 mrad, docs/reproduction.md; 13 s here to stay fast).
+// 20 s: 8.725 / 7.380 -> 5.854 / 4.045 mrad, docs/reproduction.md; 13 s here to stay fast).
 TEST(LoadStep, ScaledRobustTermWorksAndLowersThePeakAfterTheStep) {
   const auto dir = scratch("load_step");
   const auto r = run_cli("montecarlo builtin:paper_load_step --runs 1 --threads 1 --set timing.duration=13 "
