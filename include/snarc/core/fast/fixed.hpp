@@ -194,9 +194,11 @@ struct Gain {
 
   /// round(x c 2^(fout - fin)) (ties up) for a gain that is not big, unclamped: for products
   /// whose range the caller has bounded (no saturation needed).
-  constexpr std::int64_t apply_exact(std::int32_t x) const {
-    return (static_cast<std::int64_t>(x) * m + (std::int64_t{1} << (s - 1))) >> s;
-  }
+  constexpr std::int64_t apply_exact(std::int32_t x) const { return round_shift(static_cast<std::int64_t>(x) * m, s); }
+
+  /// floor((p + 2^(k-1)) 2^-k) for k >= 1 as floor((floor(p 2^(1-k)) + 1) / 2), the same
+  /// value: one variable 64-bit shift and no run-time 2^(k-1).
+  static constexpr std::int64_t round_shift(std::int64_t p, int k) { return ((p >> (k - 1)) + 1) >> 1; }
 
   /// round(x c 2^(fout - fin)) (ties up) for an int64 x, as apply_exact: x m by a signed
   /// 32 x 32 product of its high word and an unsigned one of its low word; needs s >= 33 (or the
@@ -206,13 +208,13 @@ struct Gain {
     const std::int64_t hi = static_cast<std::int64_t>(static_cast<std::int32_t>(x >> 32)) * m;
     const auto lo = static_cast<std::int64_t>(
         (static_cast<std::uint64_t>(static_cast<std::uint32_t>(x)) * static_cast<std::uint32_t>(m)) >> 32);
-    return (hi + lo + (std::int64_t{1} << (s - 33))) >> (s - 32);
+    return round_shift(hi + lo, s - 32);
   }
 
   /// round(x c 2^(fout - fin)) (ties up) clamped to [-lim, lim]; lim <= 2^62, and <= 2^30 if big.
   constexpr std::int64_t apply(std::int32_t x, std::int64_t lim) const {
     if (big) return x > 0 ? lim : (x < 0 ? -lim : 0);
-    const std::int64_t v = (static_cast<std::int64_t>(x) * m + (std::int64_t{1} << (s - 1))) >> s;
+    const std::int64_t v = round_shift(static_cast<std::int64_t>(x) * m, s);
     return v > lim ? lim : (v < -lim ? -lim : v);
   }
 };

@@ -182,7 +182,7 @@ struct FixedSignals {
   };
   Joint run(std::size_t i, float q, float q_d, float qd_d, std::int64_t zx, const FastSaturation& es,
             const FastSaturation& cs, std::int32_t glim) {
-    const auto zq = static_cast<std::int32_t>((zx + (std::int64_t{1} << (fv - 1))) >> fv);  // |z| < 8: Q26
+    const auto zq = static_cast<std::int32_t>(fx::Gain::round_shift(zx, fv));  // |z| < 8: Q26
     const std::int32_t eq = fx::to_fixed(q, kQa, 1 << 30) - fx::to_fixed(q_d, kQa, 1 << 30);
     const std::int32_t sz = es.value_q(zq);
     const auto ls = static_cast<std::int32_t>(lambda[i].apply_exact(sz));
