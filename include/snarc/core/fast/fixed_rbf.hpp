@@ -84,16 +84,17 @@ class FixedRbf {
       off_[j] = static_cast<std::int32_t>(std::llround(std::ldexp(static_cast<double>(net.offset[j]), f)));
     }
     for (std::size_t k = 0; k < count_; ++k) {
+      Neuron& c = neuron_[k];
       for (std::size_t j = 0; j < kInputs; ++j)
-        centre_[k][j] = static_cast<std::int32_t>(std::llround(static_cast<double>(net.centre[k][j]) / h));
+        c.centre[j] = static_cast<std::int32_t>(std::llround(static_cast<double>(net.centre[k][j]) / h));
       const double ratio = static_cast<double>(net.width[k]) / h;
       const double t = kCutExponent * 0.6931471805599453 * ratio * ratio;
-      thresh_[k] = static_cast<std::int64_t>(std::ceil(t));
-      const int len = static_cast<int>(std::bit_width(static_cast<std::uint64_t>(thresh_[k])));
-      shift_[k] = static_cast<std::uint8_t>(len > 32 ? len - 32 : 0);
-      const double m = std::ldexp(1.4426950408889634 / (ratio * ratio), 56 + shift_[k]);
+      c.thresh = static_cast<std::int64_t>(std::ceil(t));
+      const int len = static_cast<int>(std::bit_width(static_cast<std::uint64_t>(c.thresh)));
+      c.shift = static_cast<std::uint32_t>(len > 32 ? len - 32 : 0);
+      const double m = std::ldexp(1.4426950408889634 / (ratio * ratio), 56 + static_cast<int>(c.shift));
       if (!(m < 4294967296.0)) return Status::InvalidNetwork;
-      mult_[k] = static_cast<std::uint32_t>(std::llround(m));
+      c.mult = static_cast<std::uint32_t>(std::llround(m));
     }
     return Status::Ok;
   }
@@ -113,20 +114,21 @@ class FixedRbf {
     // Pass 1: exact squared distances; neurons beyond the cut radius are skipped, the others
     // get their exponent b = d2 log2(e) / lambda_k^2 (Q24), kept in sigma[k] for pass 2.
     std::size_t n = 0;
-    for (std::size_t k = 0; k < count_; ++k) {
+    const Neuron* c = neuron_.data();
+    for (std::size_t k = 0; k < count_; ++k, ++c) {
       std::int64_t d2 = 0;
 #pragma GCC unroll 12
       for (std::size_t j = 0; j < kInputs; ++j) {
-        const std::int32_t d = x[j] - centre_[k][j];
+        const std::int32_t d = x[j] - c->centre[j];
         d2 += static_cast<std::int64_t>(d) * d;
       }
-      if (d2 >= thresh_[k]) continue;
+      if (d2 >= c->thresh) continue;
       // d2 < thresh_k <= 2^(32 + shift_k) (shift_k <= 31): d2 >> shift_k fits 32 bits, so two
       // 32-bit shifts of its words give it.
       const auto u2 = static_cast<std::uint64_t>(d2);
-      const unsigned sh = shift_[k];
+      const unsigned sh = c->shift;
       const std::uint32_t dd = (static_cast<std::uint32_t>(u2) >> sh) | ((static_cast<std::uint32_t>(u2 >> 32) << 1) << (31 - sh));
-      sigma[k] = static_cast<std::uint32_t>((static_cast<std::uint64_t>(dd) * mult_[k]) >> 32);
+      sigma[k] = static_cast<std::uint32_t>((static_cast<std::uint64_t>(dd) * c->mult) >> 32);
       idx[n++] = static_cast<std::uint16_t>(k);
     }
     // Pass 2: sigma_k = 2^-b in Q30 and the sums (two short loops keep the M3's registers).
@@ -136,14 +138,14 @@ class FixedRbf {
     Square96 a2{};
     for (std::size_t a = 0; a < n;) {
       const std::size_t stop = n - a > Square96::kChunk ? a + Square96::kChunk : n;
-      std::uint64_t c = 0;
+      std::uint64_t sq = 0;
       for (; a < stop; ++a) {
         const std::uint32_t s = fx::exp2_neg_q24(sigma[idx[a]]);
         sigma[idx[a]] = s;
         a1 += s;
-        c += static_cast<std::uint64_t>(s) * s;
+        sq += static_cast<std::uint64_t>(s) * s;
       }
-      a2.add(c);
+      a2.add(sq);
     }
     s1 = a1;
     s2 = a2.q30_up();
@@ -191,10 +193,14 @@ class FixedRbf {
   std::array<std::int32_t, kInputs> mul_{}, off_{};
   std::array<std::int8_t, kInputs> frac_{};
   std::array<std::uint8_t, kInputs> shift_in_{};
-  std::array<std::array<std::int32_t, kInputs>, L> centre_{};
-  std::array<std::int64_t, L> thresh_{};
-  std::array<std::uint32_t, L> mult_{};
-  std::array<std::uint8_t, L> shift_{};
+  // Per centre, together so that the distance pass walks one pointer: the centre in units of
+  // h, the cut threshold on d2, and b = (d2 >> shift) mult 2^-32.
+  struct Neuron {
+    std::array<std::int32_t, kInputs> centre{};
+    std::int64_t thresh = 0;
+    std::uint32_t mult = 0, shift = 0;
+  };
+  std::array<Neuron, L> neuron_{};
 };
 
 }  // namespace snarc::core::fast
