@@ -52,14 +52,14 @@ void check_layer(std::uint64_t cases) {
     U128 sq60 = 0;  // the exact sum of squares, Q60
     for (std::size_t m = 0; m < n; ++m) {
       on[idx[m]] = true;
-      sum += sig[idx[m]];
-      sq60 += static_cast<U128>(static_cast<std::uint64_t>(sig[idx[m]]) * sig[idx[m]]);
-      worst = std::max(worst, std::fabs(std::ldexp(static_cast<double>(sig[idx[m]]), -30) - exact[idx[m]]));
+      sum += sig[m];
+      sq60 += static_cast<U128>(static_cast<std::uint64_t>(sig[m]) * sig[m]);
+      worst = std::max(worst, std::fabs(std::ldexp(static_cast<double>(sig[m]), -30) - exact[idx[m]]));
     }
     const auto sum_sq = static_cast<std::uint64_t>((sq60 + (1u << 30) - 1) >> 30);  // rounded up once
     ASSERT_EQ(sum, s1);
     ASSERT_EQ(sum_sq, s2);
-    ASSERT_EQ((core::fast::FixedRbf<2, L>::sum2(idx, sig, n)), s2);
+    ASSERT_EQ((core::fast::FixedRbf<2, L>::sum2(sig, n)), s2);
     for (std::size_t j = 0; j < L; ++j)
       if (!on[j]) worst_skipped = std::max(worst_skipped, exact[j]);
     evaluated += n;

@@ -360,7 +360,7 @@ class Controller {
     }
     for (std::size_t i = 0; i < N; ++i)
       t.w_row_norm[i] = std::sqrt(fx::to_float(row_norm2(i), 2 * kWq)) * ws_scale_[i];
-    t.sigma_norm = sigma_scale_ * std::sqrt(fx::to_float(FixedRbf<N, L>::sum2(active_.data(), sigma_.data(), n_active_), 30));
+    t.sigma_norm = sigma_scale_ * std::sqrt(fx::to_float(FixedRbf<N, L>::sum2(sigma_.data(), n_active_), 30));
     return t;
   }
 
@@ -453,9 +453,10 @@ class Controller {
         const std::int32_t gi = G[i];
         std::int32_t* const row = W_[i].data();
         std::int64_t acc = 0;
-        for (const std::uint16_t* p = active_.data(); p != end; ++p) {
+        const std::uint32_t* sp = sigma_.data();
+        for (const std::uint16_t* p = active_.data(); p != end; ++p, ++sp) {
           const std::size_t k = *p;
-          const auto sk = static_cast<std::int32_t>(sigma_[k]);
+          const auto sk = static_cast<std::int32_t>(*sp);
           const std::int32_t w = row[k];
           acc += static_cast<std::int64_t>(w) * sk;
           row[k] = fx::ssat<kWq>(w + static_cast<std::int32_t>((static_cast<std::int64_t>(gi) * sk + half) >> 32));
@@ -467,7 +468,7 @@ class Controller {
     std::array<std::uint64_t, N> n2 = norm2_;
     for (std::size_t a = 0; a < n_active_; ++a) {
       const std::size_t k = active_[a];
-      const auto sk = static_cast<std::int32_t>(sigma_[k]);
+      const auto sk = static_cast<std::int32_t>(sigma_[a]);
       for (std::size_t i = 0; i < N; ++i) {
         const std::int32_t w = W_[i][k];
         y[i] += static_cast<std::int64_t>(w) * sk;
@@ -566,7 +567,7 @@ class Controller {
   std::array<int, N> fb_shift_{};     ///< kQu - the control saturation's frac
   std::array<fx::Gain, N> net_gain_{};  ///< the row's scale, Q(kWq + 30) -> Q(kQu)
   std::array<std::int64_t, N> uq_fb_{}, uq_net_{}, uq_rob_{};
-  std::array<std::uint32_t, L> sigma_{};
+  std::array<std::uint32_t, L> sigma_{};  ///< sigma of the active neurons: sigma_[a] for active_[a]
   std::array<std::uint16_t, L> active_{};
   std::size_t n_active_ = 0;
   float sigma_scale_ = 1.0f;  ///< the cap's c in the last step (1: not capped)

@@ -99,8 +99,8 @@ class FixedRbf {
     return Status::Ok;
   }
 
-  /// sigma of x_d = [q_d; qd_d; qdd_d]: indices of the evaluated centres in `idx`, their sigma
-  /// in Q30 in `sigma[idx[a]]` (other entries untouched), sum sigma (Q30) in s1 and
+  /// sigma of x_d = [q_d; qd_d; qdd_d]: indices of the evaluated centres in `idx[a]`, their
+  /// sigma in Q30 in `sigma[a]` (a < the count returned), sum sigma (Q30) in s1 and
   /// ceil(sum sigma^2 2^-30) (Q30, as sum2) in s2. Returns the number of evaluated centres.
   std::size_t evaluate(const Vec<float, N>& q_d, const Vec<float, N>& qd_d, const Vec<float, N>& qdd_d,
                        std::uint16_t* idx, std::uint32_t* sigma, std::uint64_t& s1, std::uint64_t& s2) const {
@@ -112,7 +112,7 @@ class FixedRbf {
       x[2 * N + i] = coord(2 * N + i, qdd_d[i]);
     }
     // Pass 1: exact squared distances; neurons beyond the cut radius are skipped, the others
-    // get their exponent b = d2 log2(e) / lambda_k^2 (Q24), kept in sigma[k] for pass 2.
+    // get their exponent b = d2 log2(e) / lambda_k^2 (Q24), kept in sigma[n] for pass 2.
     std::size_t n = 0;
     const Neuron* c = neuron_.data();
     for (std::size_t k = 0; k < count_; ++k, ++c) {
@@ -128,7 +128,7 @@ class FixedRbf {
       const auto u2 = static_cast<std::uint64_t>(d2);
       const unsigned sh = c->shift;
       const std::uint32_t dd = (static_cast<std::uint32_t>(u2) >> sh) | ((static_cast<std::uint32_t>(u2 >> 32) << 1) << (31 - sh));
-      sigma[k] = static_cast<std::uint32_t>((static_cast<std::uint64_t>(dd) * c->mult) >> 32);
+      sigma[n] = static_cast<std::uint32_t>((static_cast<std::uint64_t>(dd) * c->mult) >> 32);
       idx[n++] = static_cast<std::uint16_t>(k);
     }
     // Pass 2: sigma_k = 2^-b in Q30 and the sums (two short loops keep the M3's registers).
@@ -140,8 +140,8 @@ class FixedRbf {
       const std::size_t stop = n - a > Square96::kChunk ? a + Square96::kChunk : n;
       std::uint64_t sq = 0;
       for (; a < stop; ++a) {
-        const std::uint32_t s = fx::exp2_neg_q24(sigma[idx[a]]);
-        sigma[idx[a]] = s;
+        const std::uint32_t s = fx::exp2_neg_q24(sigma[a]);
+        sigma[a] = s;
         a1 += s;
         sq += static_cast<std::uint64_t>(s) * s;
       }
@@ -152,10 +152,10 @@ class FixedRbf {
     return n;
   }
 
-  /// ceil(sum sigma_k^2 2^-30) over idx[0..n-1] (Q30; at or above ||sigma||^2, by < 2^-30).
-  static std::uint64_t sum2(const std::uint16_t* idx, const std::uint32_t* sigma, std::size_t n) {
+  /// ceil(sum sigma_a^2 2^-30) over sigma[0..n-1] (Q30; at or above ||sigma||^2, by < 2^-30).
+  static std::uint64_t sum2(const std::uint32_t* sigma, std::size_t n) {
     Square96 a2{};
-    for (std::size_t a = 0; a < n; ++a) a2.add(static_cast<std::uint64_t>(sigma[idx[a]]) * sigma[idx[a]]);
+    for (std::size_t a = 0; a < n; ++a) a2.add(static_cast<std::uint64_t>(sigma[a]) * sigma[a]);
     return a2.q30_up();
   }
 
