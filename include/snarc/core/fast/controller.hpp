@@ -445,7 +445,6 @@ class Controller {
   // balls: ||W_i||^2 kept exact in norm2_ for project(). Entries stay within 3 2^kWq and
   // sigma <= 2^30, so every product is a signed 32x32 -> 64 multiply.
   void network_and_update(const std::array<std::int32_t, N>& G, std::array<std::int64_t, N>& y) {
-    const std::int64_t half = std::int64_t{1} << 31;
     if (ws_kind_ == WeightSetKind::Box) {
       // Row by row, so that the row's gain, sum and base stay in the M3's registers.
       const std::uint16_t* const end = active_.data() + n_active_;
@@ -459,7 +458,7 @@ class Controller {
           const auto sk = static_cast<std::int32_t>(*sp);
           const std::int32_t w = row[k];
           acc += static_cast<std::int64_t>(w) * sk;
-          row[k] = fx::ssat<kWq>(w + static_cast<std::int32_t>((static_cast<std::int64_t>(gi) * sk + half) >> 32));
+          row[k] = fx::ssat<kWq>(w + fx::mul_round32(gi, sk));
         }
         y[i] = acc;
       }
@@ -472,7 +471,7 @@ class Controller {
       for (std::size_t i = 0; i < N; ++i) {
         const std::int32_t w = W_[i][k];
         y[i] += static_cast<std::int64_t>(w) * sk;
-        const auto d = static_cast<std::int32_t>((static_cast<std::int64_t>(G[i]) * sk + half) >> 32);
+        const std::int32_t d = fx::mul_round32(G[i], sk);
         const std::int32_t sum = 2 * w + d;  // |wn + w| <= 2^(kWq + 2)
         n2[i] += static_cast<std::uint64_t>(static_cast<std::int64_t>(d) * sum);  // wn^2 - w^2
         W_[i][k] = w + d;

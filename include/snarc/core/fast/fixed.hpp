@@ -81,6 +81,13 @@ constexpr std::uint32_t mulhi32(std::uint32_t a, std::uint32_t b) {
   return static_cast<std::uint32_t>((static_cast<std::uint64_t>(a) * b) >> 32);
 }
 
+/// (a b + 2^31) >> 32 (a b 2^-32 rounded, ties up) as the high word plus bit 31 of the low
+/// one: one SMULL and one add.
+constexpr std::int32_t mul_round32(std::int32_t a, std::int32_t b) {
+  const std::int64_t p = static_cast<std::int64_t>(a) * b;
+  return static_cast<std::int32_t>(p >> 32) + static_cast<std::int32_t>(static_cast<std::uint32_t>(p) >> 31);
+}
+
 /// round(x 2^frac), saturated to [-lim, lim] (lim > 0); NaN and subnormals give 0.
 /// Rounds half away from zero: the error is <= 2^-frac / 2 inside the range.
 constexpr std::int32_t to_fixed(float x, int frac, std::int32_t lim) {
