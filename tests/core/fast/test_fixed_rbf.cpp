@@ -47,16 +47,13 @@ void check_layer(std::uint64_t cases) {
     core::Vec<double, L> exact{};
     pd.network.evaluate(core::RbfNetwork<double, 2, L>::input({a[0], a[1]}, {b[0], b[1]}, {c[0], c[1]}), exact);
     bool on[L] = {};
-    std::uint64_t sum = 0;
-    __extension__ typedef unsigned __int128 U128;
-    U128 sq60 = 0;  // the exact sum of squares, Q60
+    std::uint64_t sum = 0, sum_sq = 0;
     for (std::size_t m = 0; m < n; ++m) {
       on[idx[m]] = true;
       sum += sig[m];
-      sq60 += static_cast<U128>(static_cast<std::uint64_t>(sig[m]) * sig[m]);
+      sum_sq += (static_cast<std::uint64_t>(sig[m]) * sig[m] + (1u << 30) - 1) >> 30;
       worst = std::max(worst, std::fabs(std::ldexp(static_cast<double>(sig[m]), -30) - exact[idx[m]]));
     }
-    const auto sum_sq = static_cast<std::uint64_t>((sq60 + (1u << 30) - 1) >> 30);  // rounded up once
     ASSERT_EQ(sum, s1);
     ASSERT_EQ(sum_sq, s2);
     ASSERT_EQ((core::fast::FixedRbf<2, L>::sum2(sig, n)), s2);

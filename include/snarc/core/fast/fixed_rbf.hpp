@@ -44,7 +44,7 @@ class FixedRbf {
   static constexpr std::int32_t kCoordLimit = std::int32_t{1} << kCoordBits;
   /// sigma is neglected (set to 0) when its exponent b = -log2 sigma reaches this.
   static constexpr int kCutExponent = 31;
-  /// 2^30 - 1: added before >> 30 to round a Q60 sum of squares up.
+  /// 2^30 - 1: added before >> 30 to round a Q60 square up.
   static constexpr std::uint64_t kQ30Round = (std::uint64_t{1} << 30) - 1;
 
   /// Converts `net` (already validated); InvalidNetwork if a centre's scale cannot be held.
@@ -101,7 +101,7 @@ class FixedRbf {
 
   /// sigma of x_d = [q_d; qd_d; qdd_d]: indices of the evaluated centres in `idx[a]`, their
   /// sigma in Q30 in `sigma[a]` (a < the count returned), sum sigma (Q30) in s1 and
-  /// ceil(sum sigma^2 2^-30) (Q30, as sum2) in s2. Returns the number of evaluated centres.
+  /// sum ceil(sigma^2 2^-30) (Q30, as sum2) in s2. Returns the number of evaluated centres.
   std::size_t evaluate(const Vec<float, N>& q_d, const Vec<float, N>& qd_d, const Vec<float, N>& qdd_d,
                        std::uint16_t* idx, std::uint32_t* sigma, std::uint64_t& s1, std::uint64_t& s2) const {
     // Scaled input in units of h, saturated at +-B.
@@ -132,51 +132,26 @@ class FixedRbf {
       idx[n++] = static_cast<std::uint16_t>(k);
     }
     // Pass 2: sigma_k = 2^-b in Q30 and the sums (two short loops keep the M3's registers).
-    // The squares by one UMLAL each into a chunk sum of at most kChunk terms (exact in 64
-    // bits), chunks added exactly.
-    std::uint64_t a1 = 0;
-    Square96 a2{};
-    for (std::size_t a = 0; a < n;) {
-      const std::size_t stop = n - a > Square96::kChunk ? a + Square96::kChunk : n;
-      std::uint64_t sq = 0;
-      for (; a < stop; ++a) {
-        const std::uint32_t s = fx::exp2_neg_q24(sigma[a]);
-        sigma[a] = s;
-        a1 += s;
-        sq += static_cast<std::uint64_t>(s) * s;
-      }
-      a2.add(sq);
+    std::uint64_t a1 = 0, a2 = 0;
+    for (std::size_t a = 0; a < n; ++a) {
+      const std::uint32_t s = fx::exp2_neg_q24(sigma[a]);
+      sigma[a] = s;
+      a1 += s;
+      a2 += (static_cast<std::uint64_t>(s) * s + kQ30Round) >> 30;
     }
     s1 = a1;
-    s2 = a2.q30_up();
+    s2 = a2;
     return n;
   }
 
-  /// ceil(sum sigma_a^2 2^-30) over sigma[0..n-1] (Q30; at or above ||sigma||^2, by < 2^-30).
+  /// sum ceil(sigma_a^2 2^-30) over sigma[0..n-1] (Q30; at or above ||sigma||^2, by < n 2^-30).
   static std::uint64_t sum2(const std::uint32_t* sigma, std::size_t n) {
-    Square96 a2{};
-    for (std::size_t a = 0; a < n; ++a) a2.add(static_cast<std::uint64_t>(sigma[a]) * sigma[a]);
-    return a2.q30_up();
+    std::uint64_t a2 = 0;
+    for (std::size_t a = 0; a < n; ++a) a2 += (static_cast<std::uint64_t>(sigma[a]) * sigma[a] + kQ30Round) >> 30;
+    return a2;
   }
 
   std::size_t count() const { return count_; }
-
-  // The exact sum of squares of Q30 values (each <= 2^60; the sum, Q60, up to 2^76) in three
-  // words, rounded up to Q30 once. kChunk squares sum below 2^64.
-  struct Square96 {
-    static constexpr std::size_t kChunk = 15;
-    std::uint64_t lo = 0;
-    std::uint32_t top = 0;
-    void add(std::uint64_t c) {
-      lo += c;
-      top += lo < c ? 1u : 0u;
-    }
-    std::uint64_t q30_up() const {
-      const std::uint64_t r = lo + kQ30Round;
-      const std::uint32_t t = top + (r < lo ? 1u : 0u);
-      return (r >> 30) | (static_cast<std::uint64_t>(t) << 34);
-    }
-  };
   /// The quantum h of the scaled input (scaled units).
   double quantum() const { return h_; }
 
