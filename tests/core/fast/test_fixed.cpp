@@ -194,6 +194,28 @@ TEST(FastFixed, WideGainIsRoundedProduct) {
   EXPECT_EQ(fx::Gain::from(0.0f, 40, 0).apply_wide(std::int64_t{1} << 50), 0);
 }
 
+// The rounding forms of the fast kernels equal the rounded exact values (ties up), by 128-bit
+// arithmetic: Gain::round_shift (one variable shift) and mul_round32 (SMULL plus bit 31).
+TEST(FastFixed, RoundShiftAndMulRound32AreExact) {
+  std::mt19937_64 g(snarc::test::config().seed);
+  const std::uint64_t n = snarc::test::cases(400000);
+  for (std::uint64_t k = 0; k < n; ++k) {
+    const auto p = static_cast<std::int64_t>(g() >> (2 + g() % 60)) * ((g() & 1u) != 0u ? -1 : 1);
+    const int sh = 1 + static_cast<int>(g() % 62);
+    const Int128 want = (static_cast<Int128>(p) + (static_cast<Int128>(1) << (sh - 1))) >> sh;
+    ASSERT_EQ(fx::Gain::round_shift(p, sh), static_cast<std::int64_t>(want)) << p << " " << sh;
+    const auto a = static_cast<std::int32_t>(static_cast<std::uint32_t>(g())), b = static_cast<std::int32_t>(static_cast<std::uint32_t>(g()));
+    ASSERT_EQ(fx::mul_round32(a, b), static_cast<std::int32_t>((static_cast<Int128>(a) * b + (std::int64_t{1} << 31)) >> 32)) << a << " " << b;
+  }
+  // Ties and extremes: a b = +-2^31 (mod 2^32) rounds up; the largest products.
+  for (std::int32_t a : {INT32_MIN, INT32_MIN + 1, -3, -1, 0, 1, 3, 1 << 16, INT32_MAX})
+    for (std::int32_t b : {INT32_MIN, -(1 << 15), -1, 0, 1, 1 << 15, 3 << 15, INT32_MAX})
+      EXPECT_EQ(fx::mul_round32(a, b), static_cast<std::int32_t>((static_cast<Int128>(a) * b + (std::int64_t{1} << 31)) >> 32)) << a << " " << b;
+  EXPECT_EQ(fx::Gain::round_shift(-1, 1), 0);  // -1/2 rounds up to 0
+  EXPECT_EQ(fx::Gain::round_shift(-3, 1), -1);  // -3/2 to -1
+  EXPECT_EQ(fx::Gain::round_shift(3, 1), 2);
+}
+
 // to_float_even rounds as float arithmetic (to nearest, ties to even; the exact double of
 // v 2^-frac converted by the hardware), to_fixed64 is exact for a float on the grid and
 // rounds to nearest otherwise.

@@ -156,10 +156,11 @@ class FixedRbf {
   double quantum() const { return h_; }
 
  private:
-  // Coordinate j of the input in units of h, saturated at +-B; integer only.
+  // Coordinate j of the input in units of h, saturated at +-B; integer only. |v| <= 2^30 in
+  // Q(frac_j) and |off_j| <= 2^29 (frac_j's choice), so d fits 32 bits: one 32 x 32 multiply.
   std::int32_t coord(std::size_t j, float v) const {
-    const std::int64_t d = static_cast<std::int64_t>(fx::to_fixed(v, frac_[j], 1 << 30)) - off_[j];
-    const std::int64_t x = (d * mul_[j]) >> shift_in_[j];
+    const std::int32_t d = fx::to_fixed(v, frac_[j], 1 << 30) - off_[j];
+    const std::int64_t x = (static_cast<std::int64_t>(d) * mul_[j]) >> shift_in_[j];
     return static_cast<std::int32_t>(x > kCoordLimit ? kCoordLimit : (x < -kCoordLimit ? -kCoordLimit : x));
   }
 
