@@ -97,6 +97,13 @@ DISASM = """
 """
 
 
+DISASM_CALLEE = """
+00000200 <callee>:
+     200:\t3001      \tadds\tr0, #1
+     202:\t4770      \tbx\tlr
+"""
+
+
 class EndToEnd(unittest.TestCase):
     def test_loop_of_ten(self):
         # 10 iterations of (subs 1, ldr 2, bne 1), 9 taken back to the same line (+P), then bx lr
@@ -110,6 +117,20 @@ class EndToEnd(unittest.TestCase):
         e = cc.estimate(w, dis, SRAM)
         # SRAM pessimistic adds 1 per data access (10 loads) and 1 per taken branch (9)
         self.assertEqual((e.opt, e.pess), (50, 68 + 10 + 9))
+
+    def test_split_by_function_adds_up(self):
+        # The loop of ten calling nothing, plus a second function (one block of 2, entered once
+        # by a taken branch from the loop's bx): each function's cycles, and the total.
+        dis = cc.Disassembly(DISASM + DISASM_CALLEE)
+        w = cc.Window("t", "0", 1, 0, 5, 2, 1, blocks=[(0x100, 3, 10), (0x106, 1, 1), (0x200, 2, 1)],
+                      edges=[(0x104, 0x100, 9), (0x106, 0x200, 1)])
+        for mem in (FLASH, SRAM):
+            parts = cc.by_function(w, dis, mem)
+            e = cc.estimate(w, dis, mem)
+            self.assertEqual(set(parts), {"loop", "callee", "(flash data reads)"})
+            self.assertEqual(sum(v[0] for v in parts.values()), e.opt)
+            self.assertEqual(sum(v[1] for v in parts.values()), e.pess)
+            self.assertEqual(parts["callee"], cc.block_cycles(dis.run(0x200, 2), mem))
 
     def test_profile_parsing_and_errors(self):
         with tempfile.TemporaryDirectory() as d:

@@ -360,6 +360,21 @@ def functions_in(w: Window, dis: Disassembly) -> dict:
     return dict(sorted(per.items(), key=lambda kv: -kv[1]))
 
 
+def by_function(w: Window, dis: Disassembly, mem: Memory) -> dict:
+    """Cycles (optimistic, pessimistic) per function in a window: its blocks and the taken
+    transfers leaving its code; the window's flash data reads (not attributed) under
+    '(flash data reads)'. The parts add up to estimate(w)."""
+    parts: dict = {}
+    for f in dict.fromkeys(dis.symbol_of(b[0]) for b in w.blocks):
+        sub = Window(w.name, w.index, 1, 0, 0, 0, 0,
+                     blocks=[b for b in w.blocks if dis.symbol_of(b[0]) == f],
+                     edges=[e for e in w.edges if dis.symbol_of(e[0]) == f])
+        e = estimate(sub, dis, mem)
+        parts[f] = (e.opt, e.pess)
+    parts["(flash data reads)"] = flash_read_cycles(w.reads, w.line_changes, w.literal, mem)
+    return dict(sorted(parts.items(), key=lambda kv: -kv[1][0]))
+
+
 def report(profile: str, elf: str, modes: list[str], fws: int, out=sys.stdout) -> dict:
     dis = Disassembly.of_elf(elf)
     wins = read_profile(profile)
@@ -395,9 +410,17 @@ def main(argv=None) -> int:
     ap.add_argument("--mode", action="append", choices=["flash", "sram"], help="code memory (default both)")
     ap.add_argument("--fws", type=int, default=4, help="flash wait states (SAM3X8E at 84 MHz: 4)")
     ap.add_argument("--functions", action="store_true", help="list the functions executed per window")
+    ap.add_argument("--worst-functions", action="store_true",
+                    help="cycles per function in each window name's worst window (pessimistic maximum)")
     a = ap.parse_args(argv)
     try:
-        report(a.profile, a.elf, a.mode or ["flash", "sram"], a.fws)
+        res = report(a.profile, a.elf, a.mode or ["flash", "sram"], a.fws)
+        if a.worst_functions:
+            dis = Disassembly.of_elf(a.elf)
+            for (name, kind), r in res.items():
+                parts = by_function(r["window"], dis, Memory(kind, a.fws))
+                print(f"worst_functions.{name}.{kind} (window {r['window'].index}): " +
+                      ", ".join(f"{k} {v[0]}..{v[1]}" for k, v in parts.items()))
         if a.functions:
             dis = Disassembly.of_elf(a.elf)
             for w in read_profile(a.profile):
