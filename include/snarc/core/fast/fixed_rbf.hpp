@@ -84,22 +84,23 @@ class FixedRbf {
       off_[j] = static_cast<std::int32_t>(std::llround(std::ldexp(static_cast<double>(net.offset[j]), f)));
     }
     for (std::size_t k = 0; k < count_; ++k) {
+      Neuron& c = neuron_[k];
       for (std::size_t j = 0; j < kInputs; ++j)
-        centre_[k][j] = static_cast<std::int32_t>(std::llround(static_cast<double>(net.centre[k][j]) / h));
+        c.centre[j] = static_cast<std::int32_t>(std::llround(static_cast<double>(net.centre[k][j]) / h));
       const double ratio = static_cast<double>(net.width[k]) / h;
       const double t = kCutExponent * 0.6931471805599453 * ratio * ratio;
-      thresh_[k] = static_cast<std::int64_t>(std::ceil(t));
-      const int len = static_cast<int>(std::bit_width(static_cast<std::uint64_t>(thresh_[k])));
-      shift_[k] = static_cast<std::uint8_t>(len > 32 ? len - 32 : 0);
-      const double m = std::ldexp(1.4426950408889634 / (ratio * ratio), 56 + shift_[k]);
+      c.thresh = static_cast<std::int64_t>(std::ceil(t));
+      const int len = static_cast<int>(std::bit_width(static_cast<std::uint64_t>(c.thresh)));
+      c.shift = static_cast<std::uint32_t>(len > 32 ? len - 32 : 0);
+      const double m = std::ldexp(1.4426950408889634 / (ratio * ratio), 56 + static_cast<int>(c.shift));
       if (!(m < 4294967296.0)) return Status::InvalidNetwork;
-      mult_[k] = static_cast<std::uint32_t>(std::llround(m));
+      c.mult = static_cast<std::uint32_t>(std::llround(m));
     }
     return Status::Ok;
   }
 
-  /// sigma of x_d = [q_d; qd_d; qdd_d]: indices of the evaluated centres in `idx`, their sigma
-  /// in Q30 in `sigma[idx[a]]` (other entries untouched), sum sigma (Q30) in s1 and
+  /// sigma of x_d = [q_d; qd_d; qdd_d]: indices of the evaluated centres in `idx[a]`, their
+  /// sigma in Q30 in `sigma[a]` (a < the count returned), sum sigma (Q30) in s1 and
   /// sum ceil(sigma^2 2^-30) (Q30, as sum2) in s2. Returns the number of evaluated centres.
   std::size_t evaluate(const Vec<float, N>& q_d, const Vec<float, N>& qd_d, const Vec<float, N>& qdd_d,
                        std::uint16_t* idx, std::uint32_t* sigma, std::uint64_t& s1, std::uint64_t& s2) const {
@@ -111,29 +112,30 @@ class FixedRbf {
       x[2 * N + i] = coord(2 * N + i, qdd_d[i]);
     }
     // Pass 1: exact squared distances; neurons beyond the cut radius are skipped, the others
-    // get their exponent b = d2 log2(e) / lambda_k^2 (Q24), kept in sigma[k] for pass 2.
+    // get their exponent b = d2 log2(e) / lambda_k^2 (Q24), kept in sigma[n] for pass 2.
     std::size_t n = 0;
-    for (std::size_t k = 0; k < count_; ++k) {
+    const Neuron* c = neuron_.data();
+    for (std::size_t k = 0; k < count_; ++k, ++c) {
       std::int64_t d2 = 0;
 #pragma GCC unroll 12
       for (std::size_t j = 0; j < kInputs; ++j) {
-        const std::int32_t d = x[j] - centre_[k][j];
+        const std::int32_t d = x[j] - c->centre[j];
         d2 += static_cast<std::int64_t>(d) * d;
       }
-      if (d2 >= thresh_[k]) continue;
+      if (d2 >= c->thresh) continue;
       // d2 < thresh_k <= 2^(32 + shift_k) (shift_k <= 31): d2 >> shift_k fits 32 bits, so two
       // 32-bit shifts of its words give it.
       const auto u2 = static_cast<std::uint64_t>(d2);
-      const unsigned sh = shift_[k];
+      const unsigned sh = c->shift;
       const std::uint32_t dd = (static_cast<std::uint32_t>(u2) >> sh) | ((static_cast<std::uint32_t>(u2 >> 32) << 1) << (31 - sh));
-      sigma[k] = static_cast<std::uint32_t>((static_cast<std::uint64_t>(dd) * mult_[k]) >> 32);
+      sigma[n] = static_cast<std::uint32_t>((static_cast<std::uint64_t>(dd) * c->mult) >> 32);
       idx[n++] = static_cast<std::uint16_t>(k);
     }
     // Pass 2: sigma_k = 2^-b in Q30 and the sums (two short loops keep the M3's registers).
     std::uint64_t a1 = 0, a2 = 0;
     for (std::size_t a = 0; a < n; ++a) {
-      const std::uint32_t s = fx::exp2_neg_q24(sigma[idx[a]]);
-      sigma[idx[a]] = s;
+      const std::uint32_t s = fx::exp2_neg_q24(sigma[a]);
+      sigma[a] = s;
       a1 += s;
       a2 += (static_cast<std::uint64_t>(s) * s + kQ30Round) >> 30;
     }
@@ -142,10 +144,10 @@ class FixedRbf {
     return n;
   }
 
-  /// sum ceil(sigma_k^2 2^-30) over idx[0..n-1] (Q30; at or above ||sigma||^2, by < n 2^-30).
-  static std::uint64_t sum2(const std::uint16_t* idx, const std::uint32_t* sigma, std::size_t n) {
+  /// sum ceil(sigma_a^2 2^-30) over sigma[0..n-1] (Q30; at or above ||sigma||^2, by < n 2^-30).
+  static std::uint64_t sum2(const std::uint32_t* sigma, std::size_t n) {
     std::uint64_t a2 = 0;
-    for (std::size_t a = 0; a < n; ++a) a2 += (static_cast<std::uint64_t>(sigma[idx[a]]) * sigma[idx[a]] + kQ30Round) >> 30;
+    for (std::size_t a = 0; a < n; ++a) a2 += (static_cast<std::uint64_t>(sigma[a]) * sigma[a] + kQ30Round) >> 30;
     return a2;
   }
 
@@ -154,10 +156,11 @@ class FixedRbf {
   double quantum() const { return h_; }
 
  private:
-  // Coordinate j of the input in units of h, saturated at +-B; integer only.
+  // Coordinate j of the input in units of h, saturated at +-B; integer only. |v| <= 2^30 in
+  // Q(frac_j) and |off_j| <= 2^29 (frac_j's choice), so d fits 32 bits: one 32 x 32 multiply.
   std::int32_t coord(std::size_t j, float v) const {
-    const std::int64_t d = static_cast<std::int64_t>(fx::to_fixed(v, frac_[j], 1 << 30)) - off_[j];
-    const std::int64_t x = (d * mul_[j]) >> shift_in_[j];
+    const std::int32_t d = fx::to_fixed(v, frac_[j], 1 << 30) - off_[j];
+    const std::int64_t x = (static_cast<std::int64_t>(d) * mul_[j]) >> shift_in_[j];
     return static_cast<std::int32_t>(x > kCoordLimit ? kCoordLimit : (x < -kCoordLimit ? -kCoordLimit : x));
   }
 
@@ -166,10 +169,14 @@ class FixedRbf {
   std::array<std::int32_t, kInputs> mul_{}, off_{};
   std::array<std::int8_t, kInputs> frac_{};
   std::array<std::uint8_t, kInputs> shift_in_{};
-  std::array<std::array<std::int32_t, kInputs>, L> centre_{};
-  std::array<std::int64_t, L> thresh_{};
-  std::array<std::uint32_t, L> mult_{};
-  std::array<std::uint8_t, L> shift_{};
+  // Per centre, together so that the distance pass walks one pointer: the centre in units of
+  // h, the cut threshold on d2, and b = (d2 >> shift) mult 2^-32.
+  struct Neuron {
+    std::array<std::int32_t, kInputs> centre{};
+    std::int64_t thresh = 0;
+    std::uint32_t mult = 0, shift = 0;
+  };
+  std::array<Neuron, L> neuron_{};
 };
 
 }  // namespace snarc::core::fast
