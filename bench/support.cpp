@@ -163,6 +163,9 @@ sim::Scenario paper_scenario(bool mujoco, std::string* source) {
     s.plant.model = SNARC_BENCH_SOURCE_DIR "/models/scara2.xml";
     s.plant.joints[0].mujoco_joint = "joint1";
     s.plant.joints[1].mujoco_joint = "joint2";
+    // MuJoCo's RK4 at 0.1 ms (the loader's mujoco default), not the file's dopri5.
+    s.plant.integrator = plant::Integrator::Rk4;
+    s.plant.h_int = 1e-4;
   }
   return s;
 }
