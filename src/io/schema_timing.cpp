@@ -39,10 +39,12 @@ void read_timing(const Value& v, sim::Scenario& s) {
                                                              number_text(s.sample_period) + " s)");
 }
 
-// Integrator and plant step once the plant kind is known. Not given: dopri5 for the analytic
-// arms (largest step = the sample period unless plant_step is given), MuJoCo's own stepping
-// for mujoco plants (plant_step 1e-4 s unless given), rk4 at 1e-4 s when asked for without a
-// step. Then the plant step must divide the sample period (AnalyticPlant2's rule, relative 1e-9).
+// Integrator and plant step once the plant kind is known. No integrator given: dopri5 for the
+// analytic arms when no plant_step is given either (largest step = the sample period), rk4 when
+// a plant_step is given (a file written for fixed-step RK4 keeps its results), MuJoCo's own
+// stepping for mujoco plants (plant_step 1e-4 s unless given); rk4 at 1e-4 s when asked for
+// without a step. Then the plant step must divide the sample period (AnalyticPlant2's rule,
+// relative 1e-9).
 void resolve_integration(const Value& v, sim::Scenario& s) {
   const Map m(v, {"sample_period", "plant_step", "integrator", "tolerance", "duration", "final_window",
                    "divergence_velocity", "max_work", "settle_time"});
@@ -56,7 +58,7 @@ void resolve_integration(const Value& v, sim::Scenario& s) {
                 "rk4 (or no key): a mujoco plant steps with MuJoCo's integrator at plant_step; dopri5 is for the "
                 "analytic arms");
   } else {
-    s.plant.integrator = mujoco ? Integrator::Rk4 : Integrator::Dopri5;
+    s.plant.integrator = (mujoco || m.has("plant_step")) ? Integrator::Rk4 : Integrator::Dopri5;
   }
   if (!m.has("plant_step"))
     s.plant.h_int = s.plant.integrator == Integrator::Dopri5 ? s.sample_period : kRk4DefaultStep;

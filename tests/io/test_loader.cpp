@@ -51,12 +51,18 @@ TEST(Loader, PaperScenarioRoundTrip) {
 }
 
 // The shipped integration of the paper scenario is the one tests/sim/test_integration_accuracy.cpp
-// bounds; asking for rk4 without a step gives 1e-4 s; a mujoco plant keeps MuJoCo's stepping.
+// bounds; a plant_step without an integrator, or rk4 without a step, gives RK4 (1e-4 s by default);
+// a mujoco plant keeps MuJoCo's stepping.
 TEST(Loader, IntegrationDefaults) {
   const sim::Scenario a = load_scenario(kPaper);
   EXPECT_EQ(a.plant.integrator, snarc::plant::Integrator::Dopri5);
   EXPECT_EQ(a.plant.tolerance, 1e-10);
   EXPECT_EQ(a.plant.h_int, 1e-3);
+  // A file that names a plant_step but no integrator was written for RK4 and keeps it.
+  const sim::Scenario old =
+      load_scenario_text("timing: {plant_step: 0.0001}\ncontrollers:\n  - name: c\n", "old.yaml");
+  EXPECT_EQ(old.plant.integrator, snarc::plant::Integrator::Rk4);
+  EXPECT_EQ(old.plant.h_int, 1e-4);
   const sim::Scenario r = load_scenario_text("timing: {integrator: rk4}\ncontrollers:\n  - name: c\n", "rk4.yaml");
   EXPECT_EQ(r.plant.integrator, snarc::plant::Integrator::Rk4);
   EXPECT_EQ(r.plant.h_int, 1e-4);
