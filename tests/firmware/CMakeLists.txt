@@ -108,7 +108,7 @@ if(SNARC_SYSTEM_PYTHON3 AND SNARC_ARM_NM AND NOT fw_skip)
   add_test(NAME firmware_cycles
            COMMAND ${SNARC_SYSTEM_PYTHON3} ${fw_src}/tools/cycles/run_cycles.py
                    --qemu ${SNARC_QEMU_ARM} --nm ${SNARC_ARM_NM} --plugin $<TARGET_FILE:cycle_trace>
-                   ${fw_image_dir}/snarc_fw_loop_fast.elf)
+                   ${fw_image_dir}/snarc_fw_loop_fast.elf ${fw_image_dir}/snarc_fw_loop.elf)
   set_tests_properties(firmware_cycles PROPERTIES TIMEOUT 600)
   add_dependencies(firmware_pil_test cycle_trace)
 endif()
