@@ -1,13 +1,22 @@
 // timing: controller sample period, plant integration step, run length, final window.
 #include <cmath>
+#include <string>
+#include <vector>
 
 #include "schema.hpp"
 
 namespace snarc::io::detail {
 
+namespace {
+// The keys of the timing section (read in two steps: read_timing, then resolve_integration).
+std::vector<std::string> timing_keys() {
+  return {"sample_period", "plant_step", "integrator", "tolerance", "duration", "final_window",
+          "divergence_velocity", "max_work", "settle_time"};
+}
+}  // namespace
+
 void read_timing(const Value& v, sim::Scenario& s) {
-  const Map m(v, {"sample_period", "plant_step", "integrator", "tolerance", "duration", "final_window",
-                   "divergence_velocity", "max_work", "settle_time"});
+  const Map m(v, timing_keys());
   m.number("sample_period", s.sample_period, positive());
   m.number("plant_step", s.plant.h_int, positive());
   m.number("duration", s.duration, positive());
@@ -46,8 +55,7 @@ void read_timing(const Value& v, sim::Scenario& s) {
 // without a step. Then the plant step must divide the sample period (AnalyticPlant2's rule,
 // relative 1e-9).
 void resolve_integration(const Value& v, sim::Scenario& s) {
-  const Map m(v, {"sample_period", "plant_step", "integrator", "tolerance", "duration", "final_window",
-                   "divergence_velocity", "max_work", "settle_time"});
+  const Map m(v, timing_keys());
   const bool mujoco = s.plant.kind == sim::PlantKind::Mujoco;
   using plant::Integrator;
   if (m.has("integrator")) {
