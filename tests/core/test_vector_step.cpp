@@ -173,6 +173,44 @@ TEST(VectorStep, DoubleN6L32MatchesScalar) { check_all_sets<double, 6, 32>(kTolD
 TEST(VectorStep, FloatN2L64MatchesScalar) { check_all_sets<float, 2, 64>(kTolFloat, "float N2 L64"); }
 TEST(VectorStep, FloatN6L16MatchesScalar) { check_all_sets<float, 6, 16>(kTolFloat, "float N6 L16"); }
 
+// Reconfigured to a smaller network without a reset: the columns the new network does not use
+// are ignored by the scalar path and zeroed by the vector one, so both still agree.
+TEST(VectorStep, SmallerNetworkWithoutResetMatchesScalar) {
+  std::mt19937_64 g(snarc::test::config().seed);
+  const Sines<double, 2> sines(g);
+  auto p = random_params<double, 2, 64>(sines, snarc::core::WeightSetKind::Box);
+  snarc::core::Controller<double, 2, 64> ref;
+  snarc::core::VectorController<double, 2, 64> vec;
+  ASSERT_EQ(ref.configure(p), Status::Ok);
+  ASSERT_EQ(vec.configure(p), Status::Ok);
+  snarc::core::Vec<double, 2> q{}, qd{}, qdd{}, u1{}, u2{};
+  sines.at(0.0, q, qd, qdd);
+  ref.reset(q);
+  vec.reset(q);
+  double worst = 0;
+  auto run = [&](std::uint64_t from, std::uint64_t to) {
+    for (std::uint64_t k = from; k < to; ++k) {
+      const double t = static_cast<double>(k) * 1e-3;
+      sines.at(t, q, qd, qdd);
+      snarc::core::Vec<double, 2> qm{q[0] + 0.01, q[1] - 0.01};
+      EXPECT_EQ(ref.step(t, 1e-3, qm, q, qd, qdd, u1), vec.step(t, 1e-3, qm, q, qd, qdd, u2));
+      for (std::size_t i = 0; i < 2; ++i) worst = std::fmax(worst, std::fabs(u2[i] - u1[i]) / (1.0 + std::fabs(u1[i])));
+    }
+  };
+  run(0, 500);
+  double tail = 0;
+  const std::size_t small = p.network.count - 20;
+  for (std::size_t k = small; k < p.network.count; ++k) tail = std::fmax(tail, std::fabs(vec.state().W[0][k]));
+  ASSERT_GT(tail, 0.0) << "the columns to drop must have learnt something";
+  p.network.count = small;
+  ASSERT_EQ(ref.configure(p), Status::Ok);
+  ASSERT_EQ(vec.configure(p), Status::Ok);
+  run(500, 1000);
+  EXPECT_LE(worst, kTolDouble);
+  for (std::size_t k = small; k < 64; ++k) EXPECT_EQ(vec.state().W[0][k], 0.0);
+  for (std::size_t i = 0; i < 2; ++i) EXPECT_NEAR(vec.terms().w_row_norm[i], ref.terms().w_row_norm[i], 1e-12);
+}
+
 // The same rejection behaviour: a NaN sample holds the last output on both paths.
 TEST(VectorStep, RejectsLikeTheScalarPath) {
   std::mt19937_64 g(snarc::test::config().seed);

@@ -186,10 +186,15 @@ class VectorController : public Controller<Scalar, N, L> {
   using Base = Controller<Scalar, N, L>;
 
  public:
-  /// As Controller::configure(), and the structure-of-arrays copy of the network.
+  /// As Controller::configure(), and the structure-of-arrays copy of the network. The columns
+  /// of W from the new count on are zeroed (a state kept from a larger network would otherwise
+  /// enter the kernel's loops over L).
   [[nodiscard]] Status configure(const typename Base::Params& p, std::size_t* joint = nullptr) {
     const Status s = Base::configure(p, joint);
-    if (ok(s)) soa_.load(this->params_.network);
+    if (!ok(s)) return s;
+    soa_.load(this->params_.network);
+    for (auto& row : this->state_.W)
+      for (std::size_t k = this->params_.network.count; k < L; ++k) row[k] = Scalar(0);
     return s;
   }
   /// As controller_step(), with the vectorised kernel.
