@@ -2,7 +2,8 @@
 # The baseline (SSE2) build against the AVX2/FMA build (SNARC_HOST_ARCH=x86-64-v3), side by
 # side in one run (issue 17; not CI): the controller steps, the 2- and 6-DOF mj_step they are
 # measured against, and the 20 s closed loop. Then the check that both builds give the same
-# output files for a 20 s compare.
+# output files for a 20 s compare (scalar step), and by how much they differ with --vector-step
+# (FMA in exp's polynomial in the x86-64-v3 build).
 #
 #   cmake --preset bench && cmake --build --preset bench --target snarc_bench snarc
 #   cmake --preset bench-v3 && cmake --build --preset bench-v3 --target snarc_bench snarc
@@ -75,6 +76,25 @@ for flag in "" "--vector-step"; do
   if diff -r -q "$work/out_bench${flag}" "$work/out_bench-v3${flag}" > "$work/diff.txt"; then
     echo "compare ${flag:-(scalar)}: every output file identical"
   else
-    echo "compare ${flag:-(scalar)}: files differ:"; cat "$work/diff.txt"
+    # The vector step fuses exp's polynomial where the target has FMA (vector_math.hpp): its
+    # results may differ in the last bits between the builds. Show by how much.
+    echo "compare ${flag:-(scalar)}: $(wc -l < "$work/diff.txt") files differ; worst relative difference of indices.json:"
+    /usr/bin/python3 - "$work/out_bench${flag}/indices.json" "$work/out_bench-v3${flag}/indices.json" <<'PY'
+import json, sys
+def numbers(v, path=""):
+    if isinstance(v, dict):
+        for k, x in v.items(): yield from numbers(x, f"{path}.{k}")
+    elif isinstance(v, list):
+        for i, x in enumerate(v): yield from numbers(x, f"{path}[{i}]")
+    elif isinstance(v, (int, float)) and not isinstance(v, bool):
+        yield path, float(v)
+a = dict(numbers(json.load(open(sys.argv[1]))))
+b = dict(numbers(json.load(open(sys.argv[2]))))
+worst, where = 0.0, "-"
+for k in a.keys() & b.keys():
+    d = abs(a[k] - b[k]) / max(abs(a[k]), abs(b[k]), 1e-300) if a[k] != b[k] else 0.0
+    if d > worst: worst, where = d, k
+print(f"  {worst:.3g} ({where}); {len(a.keys() ^ b.keys())} keys in only one file")
+PY
   fi
 done

@@ -12,6 +12,26 @@
 
 namespace snarc::core::vmath {
 
+/// a * b + c: one fused multiply-add (one instruction, one rounding) where the target has FMA
+/// (x86-64-v3 and up: __FMA__), a * b + c otherwise (SSE2 baseline). Used for exp's polynomial,
+/// where it makes the double vector step 1.3x faster; in the accumulating loops it made the
+/// step slower (longer dependency chains), so they keep a * b + c. The two builds' vector steps
+/// differ in the last bits there: tests/core/test_vector_step.cpp runs in both builds.
+template <class Scalar>
+inline Scalar mul_add(Scalar a, Scalar b, Scalar c) {
+#ifdef __FMA__
+  return __builtin_fma(a, b, c);
+#else
+  return a * b + c;
+#endif
+}
+#ifdef __FMA__
+template <>
+inline float mul_add(float a, float b, float c) {
+  return __builtin_fmaf(a, b, c);
+}
+#endif
+
 namespace detail {
 template <class Scalar>
 struct ExpConst;
@@ -47,7 +67,7 @@ struct ExpConst<float> {
 template <class C, class Scalar, std::size_t... K>
 inline Scalar horner(Scalar r, std::index_sequence<K...>) {
   Scalar p = C::taylor[0];
-  ((p = p * r + C::taylor[K + 1]), ...);
+  ((p = mul_add(p, r, C::taylor[K + 1])), ...);
   return p;
 }
 }  // namespace detail
@@ -55,7 +75,7 @@ inline Scalar horner(Scalar r, std::index_sequence<K...>) {
 /// exp(x) for x <= 0 without branches: x is clamped to [lo, 0] (lo = -708 for double, -87 for
 /// float, where 2^n is still normal), n = round(x / ln 2) by the 1.5 * 2^m shifter,
 /// r = x - n ln 2 in two parts (|r| <= ln2 / 2), exp(r) by its Taylor polynomial (degree 13 for
-/// double, 7 for float, Horner), times 2^n built in the exponent bits.
+/// double, 7 for float, Horner with mul_add), times 2^n built in the exponent bits.
 /// Accuracy (tests/core/test_vector_step.cpp, against libm over [-708, 0] / [-87, 0]):
 /// relative error <= 2 ulp, double and float (1.0 ulp measured over 2e6 points each). Below
 /// lo it returns exp(lo) (an absolute error < 3.4e-308 / 1.7e-38); x > 0 is treated as 0 (returns 1); NaN gives an
