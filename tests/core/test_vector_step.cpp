@@ -172,6 +172,8 @@ TEST(VectorStep, DoubleN2L64MatchesScalar) { check_all_sets<double, 2, 64>(kTolD
 TEST(VectorStep, DoubleN6L32MatchesScalar) { check_all_sets<double, 6, 32>(kTolDouble, "double N6 L32"); }
 TEST(VectorStep, FloatN2L64MatchesScalar) { check_all_sets<float, 2, 64>(kTolFloat, "float N2 L64"); }
 TEST(VectorStep, FloatN6L16MatchesScalar) { check_all_sets<float, 6, 16>(kTolFloat, "float N6 L16"); }
+// A capacity that is not a multiple of the 8 partial sums: the loops' remainders.
+TEST(VectorStep, DoubleN2L20MatchesScalar) { check_all_sets<double, 2, 20>(kTolDouble, "double N2 L20"); }
 
 // Reconfigured to a smaller network without a reset: the columns the new network does not use
 // are ignored by the scalar path and zeroed by the vector one, so both still agree.
