@@ -48,7 +48,7 @@ void fill_from_model(const Value& plant, sim::Scenario& s) {
     if (p.motors_enabled || given) continue;
     if (!(mj.torque_limit > 0))
       ji.fail_detail("joint '" + mj.name + "' has no torque limit in the model (no forcerange, ctrlrange x gear, "
-                     "actuatorfrcrange or URDF effort): set " + ji.path() + ".torque_limit (N m)");
+                     "actuatorfrcrange or URDF effort" + im.actuator_hint() + "): set " + ji.path() + ".torque_limit (N m)");
     j.torque_limit = mj.torque_limit;
   }
 #else

@@ -16,6 +16,7 @@
 #include <set>
 #include <sstream>
 
+#include "model_checks.hpp"
 #include "snarc/io/input_limit.hpp"
 
 namespace snarc::model {
@@ -536,6 +537,11 @@ std::size_t ImportedModel::joint_index(const std::string& name) const {
                            joint_names());
 }
 
+std::string ImportedModel::actuator_hint() const {
+  if (actuator_error.empty()) return "";
+  return "; its <actuator> block was not read (MuJoCo 2.2.2: " + actuator_error + "), so no torque limit came from it";
+}
+
 std::string ImportedModel::joint_names() const {
   std::string s;
   for (const JointInfo& j : joints)
@@ -581,6 +587,7 @@ ImportedModel import_model(const std::string& path) {
   mjModel* m = compile_text(out.xml, path, out.urdf, err);
   if (!m) fail(path, "MuJoCo 2.2.2 cannot load it after the import rewrite: " + err + load_hint(err, out.urdf));
   std::unique_ptr<mjModel, void (*)(mjModel*)> hold(m, mj_deleteModel);
+  check_compiled(m, path);
   const int key = m->nkey > 0 ? std::max(0, mj_name2id(m, mjOBJ_KEY, "home")) : -1;
   for (int j = 0; j < m->njnt; ++j) {
     JointInfo ji;
@@ -613,6 +620,13 @@ ImportedModel import_model(const std::string& path) {
     }
     out.joints.push_back(ji);
   }
+  // Joints tied to another by an active <equality><joint> (both ends named).
+  for (int e = 0; e < m->neq; ++e) {
+    const int a = m->eq_obj1id[e], b = m->eq_obj2id[e];
+    if (m->eq_type[e] != mjEQ_JOINT || !m->eq_active[e] || a < 0 || b < 0) continue;
+    out.joints[static_cast<std::size_t>(a)].coupled_to = out.joints[static_cast<std::size_t>(b)].name;
+    out.joints[static_cast<std::size_t>(b)].coupled_to = out.joints[static_cast<std::size_t>(a)].name;
+  }
   if (key >= 0) out.notes.push_back(std::string("home position: keyframe '") +
                                     (mj_id2name(m, mjOBJ_KEY, key) ? mj_id2name(m, mjOBJ_KEY, key) : "0") + "'");
 
@@ -620,6 +634,7 @@ ImportedModel import_model(const std::string& path) {
   if (!with_actuators.empty() && with_actuators != out.xml) {
     mjModel* ma = compile_text(with_actuators, path, false, err);
     if (!ma) {
+      out.actuator_error = err;
       out.notes.push_back("the actuator block cannot be read by MuJoCo 2.2.2 (" + err +
                           "): no torque limits from actuators");
     } else {

@@ -269,6 +269,19 @@ ModelPlan plan_from_model(const std::string& path, const std::vector<std::string
       p.passive.push_back(ji.name.empty() ? "joint " + std::to_string(j + 1) : ji.name);
   }
   if (chosen.size() > kMaxJoints) chosen.resize(kMaxJoints);
+  // Two driven joints tied by an <equality><joint>: the trajectory would pull them apart.
+  for (const std::size_t j : chosen) {
+    const std::string& other = im.joints[j].coupled_to;
+    const auto k = std::find_if(chosen.begin(), chosen.end(), [&](std::size_t c) { return im.joints[c].name == other; });
+    if (other.empty() || k == chosen.end()) continue;
+    std::string keep;
+    for (const std::size_t c : chosen)
+      if (c != *k) keep += (keep.empty() ? "" : ",") + im.joints[c].name;
+    throw std::runtime_error("snarc::model: '" + path + "': joints " + std::to_string(j + 1) + " '" + im.joints[j].name +
+                             "' and " + std::to_string(*k + 1) + " '" + other +
+                             "' are tied by an <equality><joint> in the model; the trajectory moves every driven joint "
+                             "on its own, so drive one of them and let the other follow (--joints " + keep + ")");
+  }
   // --torque-limits: one per driven joint or one for all, each finite and > 0.
   if (!torque_limits.empty() && torque_limits.size() != 1 && torque_limits.size() != chosen.size())
     throw std::invalid_argument("--torque-limits: found " + std::to_string(torque_limits.size()) +
@@ -292,7 +305,8 @@ ModelPlan plan_from_model(const std::string& path, const std::vector<std::string
     } else if (!(ji.torque_limit > 0)) {
       throw std::runtime_error("snarc::model: '" + path + "': joint " + std::to_string(j + 1) + " '" + ji.name +
                                "' has no torque limit in the model (no actuator forcerange, motor ctrlrange x gear, "
-                               "joint actuatorfrcrange or URDF <limit effort>): add one to the model (e.g. "
+                               "joint actuatorfrcrange or URDF <limit effort>" + im.actuator_hint() +
+                               "): add one to the model (e.g. "
                                "actuatorfrcrange=\"-28 28\" on the joint), leave it passive by naming the joints to "
                                "drive (--joints " + (chosen.front() == j ? ji.name : im.joints[chosen.front()].name) +
                                ",...), or save the scenario (snarc show --model) and set plant.joints[" +

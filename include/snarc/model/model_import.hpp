@@ -46,6 +46,7 @@ struct JointInfo {
   double frictionloss = 0.0;    ///< N m
   double home = 0.0;            ///< home position: keyframe "home" (or the first key), else qpos0
   std::vector<std::string> actuators;  ///< model actuators on this joint (all removed)
+  std::string coupled_to;       ///< the joint an MJCF <equality><joint> ties this one to ("" none)
 };
 
 /// One actuator of the original model and what snarc does with it.
@@ -66,11 +67,15 @@ struct ImportedModel {
   std::vector<std::string> notes;        ///< skipped files, inferred limits
   std::vector<JointInfo> joints;         ///< every joint of the compiled model, in model order
   std::vector<ActuatorInfo> actuators;   ///< the original model's actuators
+  std::string actuator_error;            ///< MuJoCo's error on the <actuator> block ("" when read)
   /// Index of the joint named `name` in `joints`; throws std::runtime_error listing the valid
   /// names when there is none.
   std::size_t joint_index(const std::string& name) const;
   /// "shoulder_pan, shoulder_lift, ..." (hinge and slide joints).
   std::string joint_names() const;
+  /// "" or, when the <actuator> block could not be read, "; its <actuator> block was not read
+  /// (MuJoCo 2.2.2: ...), so no torque limit came from it" for the no-limit messages.
+  std::string actuator_hint() const;
 };
 
 /// Reads, rewrites and compiles `path` once to fill the tables. Throws std::runtime_error
