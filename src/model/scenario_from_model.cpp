@@ -145,6 +145,39 @@ std::string choose_centres(ModelPlan& p, const ImportedModel& im, const std::vec
          " around home (near a singular pose; limit " + fmt(kKappaOk) + "), " + fmt(best) + " around the chosen centre";
 }
 
+// A passive joint tied to a driven one by an <equality><joint> follows it: MuJoCo's
+// joint1 - qpos0 = poly(joint2 - qpos0), inverted when it is linear and joint1 is the driven one.
+// Returns (follower dof, driver dof, dq_follower/dq_driver): the follower's inverse-dynamics
+// force reaches the driver through that ratio (virtual work of the rigid tie).
+struct Follower {
+  int dof, driver;
+  double ratio;
+};
+std::vector<Follower> follow_equalities(const mjModel* m, mjData* d, const std::vector<int>& ids) {
+  const auto driven = [&](int j) { return std::find(ids.begin(), ids.end(), j) != ids.end(); };
+  std::vector<Follower> f;
+  for (int e = 0; e < m->neq; ++e) {
+    const int j1 = m->eq_obj1id[e], j2 = m->eq_obj2id[e];
+    if (m->eq_type[e] != mjEQ_JOINT || !m->eq_active[e] || j1 < 0 || j2 < 0) continue;
+    const double* c = m->eq_data + e * mjNEQDATA;
+    const int a1 = m->jnt_qposadr[j1], a2 = m->jnt_qposadr[j2], v1 = m->jnt_dofadr[j1], v2 = m->jnt_dofadr[j2];
+    if (driven(j2) && !driven(j1)) {
+      const double x = d->qpos[a2] - m->qpos0[a2], xd = d->qvel[v2];
+      const double dp = c[1] + x * (2 * c[2] + x * (3 * c[3] + x * 4 * c[4])), ddp = 2 * c[2] + x * (6 * c[3] + x * 12 * c[4]);
+      d->qpos[a1] = m->qpos0[a1] + c[0] + x * (c[1] + x * (c[2] + x * (c[3] + x * c[4])));
+      d->qvel[v1] = dp * xd;
+      d->qacc[v1] = dp * d->qacc[v2] + ddp * xd * xd;
+      f.push_back({v1, v2, dp});
+    } else if (driven(j1) && !driven(j2) && c[1] != 0 && c[2] == 0 && c[3] == 0 && c[4] == 0) {
+      d->qpos[a2] = m->qpos0[a2] + (d->qpos[a1] - m->qpos0[a1] - c[0]) / c[1];
+      d->qvel[v2] = d->qvel[v1] / c[1];
+      d->qacc[v2] = d->qacc[v1] / c[1];
+      f.push_back({v2, v1, 1 / c[1]});
+    }
+  }
+  return f;
+}
+
 }  // namespace
 
 void inverse_dynamics_peaks(ModelPlan& p) {
@@ -156,7 +189,8 @@ void inverse_dynamics_peaks(ModelPlan& p) {
   for (const JointPlan& jp : p.joints) ids.push_back(static_cast<int>(im.joint_index(jp.name)));
   for (JointPlan& jp : p.joints) jp.tau_peak = jp.m_max = jp.t_peak = 0;
   p.inertia_samples.clear();
-  // Inverse dynamics and inertia along one period; other joints held at home, at rest.
+  // Inverse dynamics and inertia along one period; other joints held at home, at rest (those
+  // tied to a driven joint by an <equality><joint> follow it).
   double wmin = 1e300;
   for (const JointPlan& j : p.joints) wmin = std::min(wmin, j.omega > 0 ? j.omega : 1e300);
   const double T = 2.0 * M_PI / (wmin < 1e300 ? wmin : 1.0);
@@ -175,7 +209,9 @@ void inverse_dynamics_peaks(ModelPlan& p) {
       d->qvel[m->jnt_dofadr[id]] = -jp.amp * w * s;
       d->qacc[m->jnt_dofadr[id]] = -jp.amp * w * w * c;
     }
+    const std::vector<Follower> followers = follow_equalities(m.get(), d.get(), ids);
     mj_inverse(m.get(), d.get());
+    for (const Follower& f : followers) d->qfrc_inverse[f.driver] += f.ratio * d->qfrc_inverse[f.dof];
     mj_fullM(m.get(), dense.data(), d->qM);
     for (std::size_t i = 0; i < p.joints.size(); ++i) {
       JointPlan& jp = p.joints[i];
@@ -269,19 +305,6 @@ ModelPlan plan_from_model(const std::string& path, const std::vector<std::string
       p.passive.push_back(ji.name.empty() ? "joint " + std::to_string(j + 1) : ji.name);
   }
   if (chosen.size() > kMaxJoints) chosen.resize(kMaxJoints);
-  // Two driven joints tied by an <equality><joint>: the trajectory would pull them apart.
-  for (const std::size_t j : chosen) {
-    const std::string& other = im.joints[j].coupled_to;
-    const auto k = std::find_if(chosen.begin(), chosen.end(), [&](std::size_t c) { return im.joints[c].name == other; });
-    if (other.empty() || k == chosen.end()) continue;
-    std::string keep;
-    for (const std::size_t c : chosen)
-      if (c != *k) keep += (keep.empty() ? "" : ",") + im.joints[c].name;
-    throw std::runtime_error("snarc::model: '" + path + "': joints " + std::to_string(j + 1) + " '" + im.joints[j].name +
-                             "' and " + std::to_string(*k + 1) + " '" + other +
-                             "' are tied by an <equality><joint> in the model; the trajectory moves every driven joint "
-                             "on its own, so drive one of them and let the other follow (--joints " + keep + ")");
-  }
   // --torque-limits: one per driven joint or one for all, each finite and > 0.
   if (!torque_limits.empty() && torque_limits.size() != 1 && torque_limits.size() != chosen.size())
     throw std::invalid_argument("--torque-limits: found " + std::to_string(torque_limits.size()) +
@@ -326,6 +349,21 @@ ModelPlan plan_from_model(const std::string& path, const std::vector<std::string
     his.push_back(hi);
   }
   if (p.joints.empty()) throw std::runtime_error("snarc::model: '" + path + "': no hinge or slide joint to drive");
+  // Two driven joints tied by an <equality><joint>: the trajectory would pull them apart (show
+  // --model still prints the file to edit).
+  for (std::size_t i = 0; !placeholders && i < chosen.size(); ++i) {
+    const std::size_t j = chosen[i];
+    const std::string& other = im.joints[j].coupled_to;
+    const auto k = std::find_if(chosen.begin(), chosen.end(), [&](std::size_t c) { return im.joints[c].name == other; });
+    if (other.empty() || k == chosen.end()) continue;
+    std::string keep;
+    for (const std::size_t c : chosen)
+      if (c != *k) keep += (keep.empty() ? "" : ",") + im.joints[c].name;
+    throw std::runtime_error("snarc::model: '" + path + "': joints " + std::to_string(j + 1) + " '" + im.joints[j].name +
+                             "' and " + std::to_string(*k + 1) + " '" + other +
+                             "' are tied by an <equality><joint> in the model; the trajectory moves every driven joint "
+                             "on its own, so drive one of them and let the other follow (--joints " + keep + ")");
+  }
   p.centre_note = choose_centres(p, im, ids, los, his);
   p.omega = kOmega;
   for (std::size_t i = 0; i < p.joints.size(); ++i) {

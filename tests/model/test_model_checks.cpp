@@ -129,3 +129,23 @@ TEST(ModelChecks, DrivenJointsTiedByAnEqualityAreRefused) {
   EXPECT_NO_THROW((void)snarc::model::plan_from_model(p.string(), {"f1"}));
   fs::remove(p);
 }
+
+TEST(ModelChecks, APassiveJointTiedToADrivenOneFollowsItInTheInverseDynamics) {
+  // f2 = -f1 (two 0.1 kg fingers, gravity across the slides): driving f1 moves 0.2 kg, so
+  // the peak force is 0.2 amp omega^2, not a fight against the tie with f2 held at home.
+  const fs::path p = fs::temp_directory_path() / "snarc_check_follow.xml";
+  {
+    std::ofstream(p) << "<mujoco><worldbody>"
+                        "<body name='a'><inertial pos='0 0 0' mass='0.1' diaginertia='1e-4 1e-4 1e-4'/>"
+                        "<joint name='f1' type='slide' axis='0 1 0' range='0 0.04' actuatorfrcrange='-10 10'/></body>"
+                        "<body name='b'><inertial pos='0 0 0' mass='0.1' diaginertia='1e-4 1e-4 1e-4'/>"
+                        "<joint name='f2' type='slide' axis='0 1 0' range='-0.04 0' actuatorfrcrange='-10 10'/></body>"
+                        "</worldbody><equality><joint joint1='f2' joint2='f1' polycoef='0 -1 0 0 0'/></equality></mujoco>";
+  }
+  for (const char* driven : {"f1", "f2"}) {
+    const auto plan = snarc::model::plan_from_model(p.string(), {driven});
+    const auto& j = plan.joints[0];
+    EXPECT_NEAR(j.tau_peak, 0.2 * j.amp * j.omega * j.omega, 0.02 * 0.2 * j.amp * j.omega * j.omega) << driven;
+  }
+  fs::remove(p);
+}
