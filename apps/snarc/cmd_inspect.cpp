@@ -53,8 +53,10 @@ void print_model_notes(const sim::Scenario& s, std::ostream& err) {
             << " N m s/rad applies; override with --set plant.joints[" << i << "].damping=VALUE\n";
   }
   std::string passive;
+  // Ball joints are never driven: listed as passive too, with their type.
   for (const model::JointInfo& mj : im.joints)
     if ((mj.type == "hinge" || mj.type == "slide") && !controlled.count(mj.name)) passive += " " + mj.name;
+    else if (mj.type == "ball") passive += " " + mj.name + " (ball)";
   if (!passive.empty())
     err << "note: joints not controlled, passive (free under gravity, their damping and the coupling):" << passive << "\n";
 #else

@@ -192,6 +192,19 @@ TEST(ModelCli, RealRobotStructuresLoadAndDriveTheArmWithTheFingersPassive) {
             std::string::npos) << r.err;
   EXPECT_NE(r.out.find("| eq29       | snarc | yes   | 10.80 of 12.00 (j5) |       0 |        0 | yes"), std::string::npos)
       << r.out;
+  // A ball joint in the chain is passive and said so.
+  const fs::path ball = fs::temp_directory_path() / "snarc_cli_ball.xml";
+  {
+    std::ofstream(ball) << "<mujoco><worldbody><body name='l1'><inertial pos='0 0 0.1' mass='1' diaginertia='0.01 0.01 0.01'/>"
+                           "<joint name='j1' axis='0 1 0' range='-1 1' actuatorfrcrange='-20 20'/>"
+                           "<body name='l2' pos='0 0 0.2'><inertial pos='0 0 0.05' mass='0.1' diaginertia='1e-3 1e-3 1e-3'/>"
+                           "<joint name='wrist' type='ball' damping='0.5'/></body></body></worldbody></mujoco>";
+  }
+  const auto b = run_cli("run --model " + ball.string() + shortrun, kData);
+  fs::remove(ball);
+  EXPECT_EQ(b.code, 0) << b.err;
+  EXPECT_NE(b.err.find("passive (free under gravity, their damping and the coupling): wrist (ball)"), std::string::npos)
+      << b.err;
   const auto insp = run_cli("inspect panda_hand9.xml", kData);
   ASSERT_EQ(insp.code, 0) << insp.err;
   EXPECT_NE(insp.out.find("actuator8 on tendon split (no joint torque limit read from it)"), std::string::npos) << insp.out;
