@@ -38,6 +38,20 @@ std::string error_of(const std::string& text, const char* name = "snarc_check.xm
   return "";
 }
 
+// Two 0.1 kg slide fingers f1, f2 tied by <equality><joint joint1 joint2> with f = -f
+// (written to the temp folder; the caller removes it).
+fs::path fingers(const char* name, const char* joint1, const char* joint2) {
+  const fs::path p = fs::temp_directory_path() / name;
+  std::ofstream(p) << "<mujoco><worldbody>"
+                      "<body name='a'><inertial pos='0 0 0' mass='0.1' diaginertia='1e-4 1e-4 1e-4'/>"
+                      "<joint name='f1' type='slide' axis='0 1 0' range='0 0.04' actuatorfrcrange='-10 10'/></body>"
+                      "<body name='b'><inertial pos='0 0 0' mass='0.1' diaginertia='1e-4 1e-4 1e-4'/>"
+                      "<joint name='f2' type='slide' axis='0 1 0' range='-0.04 0' actuatorfrcrange='-10 10'/></body>"
+                      "</worldbody><equality><joint joint1='" << joint1 << "' joint2='" << joint2
+                   << "' polycoef='0 -1 0 0 0'/></equality></mujoco>";
+  return p;
+}
+
 }  // namespace
 
 TEST(ModelChecks, NegativeAndNonFiniteJointNumbersAreRefused) {
@@ -106,15 +120,7 @@ TEST(ModelChecks, InspectJsonStaysUtf8ForRawByteNames) {
 TEST(ModelChecks, DrivenJointsTiedByAnEqualityAreRefused) {
   // Two fingers tied by <equality><joint> (as Menagerie's grippers): driving both would make
   // the trajectory fight the constraint; driving one leaves the other to follow.
-  const fs::path p = fs::temp_directory_path() / "snarc_check_eq.xml";
-  {
-    std::ofstream(p) << "<mujoco><worldbody>"
-                        "<body name='a'><inertial pos='0 0 0' mass='0.1' diaginertia='1e-4 1e-4 1e-4'/>"
-                        "<joint name='f1' type='slide' axis='0 1 0' range='0 0.04' actuatorfrcrange='-10 10'/></body>"
-                        "<body name='b'><inertial pos='0 0 0' mass='0.1' diaginertia='1e-4 1e-4 1e-4'/>"
-                        "<joint name='f2' type='slide' axis='0 1 0' range='-0.04 0' actuatorfrcrange='-10 10'/></body>"
-                        "</worldbody><equality><joint joint1='f1' joint2='f2' polycoef='0 -1 0 0 0'/></equality></mujoco>";
-  }
+  const fs::path p = fingers("snarc_check_eq.xml", "f1", "f2");
   const auto im = snarc::model::import_model(p.string());
   EXPECT_EQ(im.joints[0].coupled_to, "f2");
   EXPECT_EQ(im.joints[1].coupled_to, "f1");
@@ -133,15 +139,7 @@ TEST(ModelChecks, DrivenJointsTiedByAnEqualityAreRefused) {
 TEST(ModelChecks, APassiveJointTiedToADrivenOneFollowsItInTheInverseDynamics) {
   // f2 = -f1 (two 0.1 kg fingers, gravity across the slides): driving f1 moves 0.2 kg, so
   // the peak force is 0.2 amp omega^2, not a fight against the tie with f2 held at home.
-  const fs::path p = fs::temp_directory_path() / "snarc_check_follow.xml";
-  {
-    std::ofstream(p) << "<mujoco><worldbody>"
-                        "<body name='a'><inertial pos='0 0 0' mass='0.1' diaginertia='1e-4 1e-4 1e-4'/>"
-                        "<joint name='f1' type='slide' axis='0 1 0' range='0 0.04' actuatorfrcrange='-10 10'/></body>"
-                        "<body name='b'><inertial pos='0 0 0' mass='0.1' diaginertia='1e-4 1e-4 1e-4'/>"
-                        "<joint name='f2' type='slide' axis='0 1 0' range='-0.04 0' actuatorfrcrange='-10 10'/></body>"
-                        "</worldbody><equality><joint joint1='f2' joint2='f1' polycoef='0 -1 0 0 0'/></equality></mujoco>";
-  }
+  const fs::path p = fingers("snarc_check_follow.xml", "f2", "f1");
   for (const char* driven : {"f1", "f2"}) {
     const auto plan = snarc::model::plan_from_model(p.string(), {driven});
     const auto& j = plan.joints[0];
