@@ -122,10 +122,12 @@ std::string choose_centres(ModelPlan& p, const ImportedModel& im, const std::vec
   p.kappa = k_home;
   if (k_home >= 0 && k_home <= kKappaOk) return "";
   double best = k_home < 0 ? 1e300 : k_home;
+  // Candidates within +-pi of the first centre (home, or mid-range when home is outside the range).
+  const std::vector<double> c0 = c;
   for (int sweep = 0; sweep < 2; ++sweep)
     for (std::size_t i = 0; i < c.size(); ++i) {
-      const double a = std::max(lo[i], im.joints[static_cast<std::size_t>(ids[i])].home - M_PI);
-      const double b = std::min(hi[i], im.joints[static_cast<std::size_t>(ids[i])].home + M_PI);
+      const double a = std::max(lo[i], c0[i] - M_PI);
+      const double b = std::min(hi[i], c0[i] + M_PI);
       for (int g = 0; g < kCentreGrid; ++g) {
         std::vector<double> trial = c;
         trial[i] = a + (b - a) * (kRangeInset + (1 - 2 * kRangeInset) * g / (kCentreGrid - 1));

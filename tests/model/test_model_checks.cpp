@@ -147,3 +147,26 @@ TEST(ModelChecks, APassiveJointTiedToADrivenOneFollowsItInTheInverseDynamics) {
   }
   fs::remove(p);
 }
+
+TEST(ModelChecks, AHomeOutsideItsRangeSearchesCentresInsideIt) {
+  // A nearly singular pair (home kappa far above the limit: the centre search runs) whose
+  // keyframe puts j2 at 5 rad, outside [-1, 1]: the candidates stay in the range.
+  const fs::path p = fs::temp_directory_path() / "snarc_check_home.xml";
+  {
+    std::ofstream(p) << "<mujoco><compiler angle='radian'/><worldbody>"
+                        "<body><inertial pos='0 0 0' mass='0.01' diaginertia='1e-5 1e-5 1e-5'/>"
+                        "<joint name='j1' axis='0 0 1' range='-2 2' actuatorfrcrange='-50 50'/>"
+                        "<body pos='0.02 0 0'><inertial pos='0.3 0 0' mass='1' diaginertia='1e-4 1e-4 1e-4'/>"
+                        "<joint name='j2' axis='0 0 1' range='-1 1' actuatorfrcrange='-50 50'/></body></body>"
+                        "</worldbody><keyframe><key name='home' qpos='0 5'/></keyframe></mujoco>";
+  }
+  const auto plan = snarc::model::plan_from_model(p.string());
+  fs::remove(p);
+  ASSERT_EQ(plan.joints.size(), 2u);
+  const double lo[] = {-2, -1}, hi[] = {2, 1};
+  for (std::size_t i = 0; i < 2; ++i) {
+    EXPECT_GT(plan.joints[i].amp, 0) << i;
+    EXPECT_GE(plan.joints[i].centre - plan.joints[i].amp, lo[i]) << i;
+    EXPECT_LE(plan.joints[i].centre + plan.joints[i].amp, hi[i]) << i;
+  }
+}
