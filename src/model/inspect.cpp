@@ -10,6 +10,8 @@
 #include <memory>
 #include <sstream>
 
+#include "snarc/io/utf8.hpp"
+
 namespace snarc::model {
 namespace {
 
@@ -24,26 +26,13 @@ double uniform(std::uint64_t& s) {
 
 bool movable(const JointInfo& j) { return j.type == "hinge" || j.type == "slide"; }
 
-// Bytes of the well-formed UTF-8 sequence starting at s[i] (1..4), or 0 when it is not one.
-std::size_t utf8_length(const std::string& s, std::size_t i) {
-  const auto b = static_cast<unsigned char>(s[i]);
-  const std::size_t n = b < 0x80 ? 1 : (b >= 0xC2 && b < 0xE0) ? 2 : (b >= 0xE0 && b < 0xF0) ? 3 : (b >= 0xF0 && b < 0xF5) ? 4 : 0;
-  if (n == 0 || i + n > s.size()) return 0;
-  for (std::size_t k = 1; k < n; ++k)
-    if ((static_cast<unsigned char>(s[i + k]) & 0xC0) != 0x80) return 0;
-  const auto b1 = n > 1 ? static_cast<unsigned char>(s[i + 1]) : 0u;
-  if ((b == 0xE0 && b1 < 0xA0) || (b == 0xED && b1 >= 0xA0) || (b == 0xF0 && b1 < 0x90) || (b == 0xF4 && b1 >= 0x90))
-    return 0;  // overlong, surrogate or above U+10FFFF
-  return n;
-}
-
 // A JSON string: control characters as spaces, bytes that are not UTF-8 (a model's names are
 // raw bytes) as U+FFFD, so that the document stays valid JSON.
 std::string json_str(const std::string& s) {
   std::string o = "\"";
   for (std::size_t i = 0; i < s.size();) {
     const char c = s[i];
-    const std::size_t n = utf8_length(s, i);
+    const std::size_t n = io::utf8_length(s, i);
     if (n == 0) {
       o += "\\ufffd";
       ++i;

@@ -5,13 +5,24 @@
 #include <stdexcept>
 
 #include "format.hpp"
+#include "snarc/io/utf8.hpp"
 
 namespace snarc::report::html {
 
 std::string esc(std::string_view t) {
   std::string out;
   out.reserve(t.size());
-  for (const char c : t) {
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    const char c = t[i];
+    // Bytes that are not UTF-8 (a model's names are raw bytes) as U+FFFD: the page stays UTF-8.
+    if (const std::size_t n = io::utf8_length(t, i); n == 0) {
+      out += io::kReplacementUtf8;
+      continue;
+    } else if (n > 1) {
+      out.append(t.substr(i, n));
+      i += n - 1;
+      continue;
+    }
     switch (c) {
       case '&': out += "&amp;"; break;
       case '<': out += "&lt;"; break;

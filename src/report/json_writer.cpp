@@ -5,13 +5,24 @@
 #include <cstdio>
 
 #include "format.hpp"
+#include "snarc/io/utf8.hpp"
 
 namespace snarc::report::detail {
 
 // Escape what JSON requires (RFC 8259 section 7).
 std::string json_quote(std::string_view s) {
   std::string out = "\"";
-  for (const char c : s) {
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const char c = s[i];
+    // Bytes that are not UTF-8 (a model's names are raw bytes) as U+FFFD: the document stays JSON.
+    if (const std::size_t n = io::utf8_length(s, i); n == 0) {
+      out += "\\ufffd";
+      continue;
+    } else if (n > 1) {
+      out.append(s.substr(i, n));
+      i += n - 1;
+      continue;
+    }
     switch (c) {
       case '"': out += "\\\""; break;
       case '\\': out += "\\\\"; break;

@@ -70,4 +70,12 @@ TEST_F(HtmlReport, SvgFiguresReadsOnlySvgFilesAndNamesAMissingOne) {
   }
 }
 
+// A name that is not UTF-8 (a model's raw bytes) keeps the page UTF-8: U+FFFD in its place.
+TEST_F(HtmlReport, BytesThatAreNotUtf8BecomeTheReplacementCharacter) {
+  runs[1].controller = "j\xE9 caf\xC3\xA9";
+  const std::string page = snarc::report::html_report(s, runs, {});
+  EXPECT_EQ(page.find("j\xE9"), std::string::npos);
+  EXPECT_NE(page.find("j\xEF\xBF\xBD caf\xC3\xA9"), std::string::npos);
+}
+
 }  // namespace

@@ -121,3 +121,14 @@ TEST(IndicesJson, ControlCharacters) {
   EXPECT_NE(text.find("a\\u0001z"), std::string::npos);
   EXPECT_EQ(parse_json(text)["scenario"].str, s.name);
 }
+
+// Names are raw bytes (a model's joint names): UTF-8 passes through, other bytes become U+FFFD,
+// so the document stays valid JSON in UTF-8.
+TEST(IndicesJson, BytesThatAreNotUtf8) {
+  auto s = snarc::test::synthetic_scenario();
+  s.name = "caf\xC3\xA9 j\xE9 \xF0\x9F\x99\x82 \xC0\xAF \xED\xA0\x80 end\xE2\x82";
+  const std::string text = snarc::report::indices_json(s, {});
+  EXPECT_NE(text.find("caf\xC3\xA9 j\\ufffd \xF0\x9F\x99\x82 \\ufffd\\ufffd \\ufffd\\ufffd\\ufffd end\\ufffd\\ufffd"),
+            std::string::npos)
+      << text.substr(0, 200);
+}
