@@ -22,8 +22,8 @@ namespace vdetail {
 constexpr std::size_t kLanes = 8;  // partial sums: two AVX registers of double, one of float
 
 // Every loop below runs over all L entries, a compile-time bound: GCC then vectorises and
-// unrolls it completely, where a run-time bound (the network's count) cost it about a third of
-// the step (docs/performance.md, "The vector step's loops"). The entries from count to L-1 are
+// unrolls it completely, where with a run-time bound (the network's count) the step took 1.8x
+// as long (docs/performance.md, "The vector step's loops"). The entries from count to L-1 are
 // zero in sigma and in every row of W, so the extra terms add exact zeros: the sums are those
 // over the first count entries, bit for bit.
 
